@@ -1,0 +1,52 @@
+# SPDX-License-Identifier: LGPL-2.1-or-later
+# regolith: adaptive high-order DG shock physics on deal.II.
+cmake_minimum_required(VERSION 3.13)
+
+find_package(deal.II 9.4.0 REQUIRED
+  HINTS ${deal.II_DIR} ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Debug or Release" FORCE)
+endif()
+
+deal_ii_initialize_cached_variables()
+project(regolith CXX)
+
+# Degrees compiled into the DG operator (runtime choice within this range).
+set(REGOLITH_MAX_DEGREE 5 CACHE STRING "Highest polynomial degree compiled")
+
+# ---------------------------------------------------------------------------
+# The library: everything but main.cc. The DG operator is instantiated per
+# dimension and degree in its own translation unit, so the build runs in
+# parallel and each unit stays small.
+# ---------------------------------------------------------------------------
+file(GLOB_RECURSE REGOLITH_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/source/*.cc)
+list(REMOVE_ITEM REGOLITH_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
+
+set(REGOLITH_INSTANTIATIONS)
+foreach(dim 1 2 3)
+  foreach(degree RANGE 0 ${REGOLITH_MAX_DEGREE})
+    set(_file ${CMAKE_BINARY_DIR}/instantiations/dg_operator_${dim}d_p${degree}.cc)
+    configure_file(${CMAKE_SOURCE_DIR}/source/dg/dg_operator.inst.in ${_file} @ONLY)
+    list(APPEND REGOLITH_INSTANTIATIONS ${_file})
+  endforeach()
+endforeach()
+
+add_library(regolith_lib SHARED ${REGOLITH_SOURCES} ${REGOLITH_INSTANTIATIONS})
+target_include_directories(regolith_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_compile_definitions(regolith_lib PUBLIC
+  REGOLITH_MAX_DEGREE=${REGOLITH_MAX_DEGREE}
+  REGOLITH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+deal_ii_setup_target(regolith_lib)
+set_target_properties(regolith_lib PROPERTIES OUTPUT_NAME regolith)
+
+add_executable(regolith ${CMAKE_SOURCE_DIR}/source/main.cc)
+target_link_libraries(regolith regolith_lib)
+deal_ii_setup_target(regolith)
+
+# ---------------------------------------------------------------------------
+# Tests: tests/<topic>_<NN>.{cc,prm} with <name>.output, run by ctest.
+# ---------------------------------------------------------------------------
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#pragma once
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/point.h>
+
+#include <deal.II/dofs/dof_handler.h>
+
+#include <deal.II/fe/mapping.h>
+
+#include <deal.II/lac/la_parallel_vector.h>
+
+#include <deal.II/matrix_free/matrix_free.h>
+
+#include <regolith/base/number_types.h>
+#include <regolith/dg/boundary_descriptor.h>
+#include <regolith/eos/equation_of_state.h>
+#include <regolith/physics/numerical_flux.h>
+
+#include <array>
+#include <memory>
+
+namespace regolith::dg
+{
+  using VectorType = dealii::LinearAlgebra::distributed::Vector<double>;
+
+  /// Integrals and extrema of the solution, reduced over all ranks.
+  template <int dim>
+  struct SolutionIntegrals
+  {
+    double                 mass = 0.;
+    std::array<double, 3>  momentum{{0., 0., 0.}};
+    double                 energy      = 0.;
+    double                 min_density = 0., max_density = 0.;
+    double                 min_pressure = 0., max_pressure = 0.;
+  };
+
+  /// First inadmissible quadrature-point state found, if any.
+  template <int dim>
+  struct AdmissibilityReport
+  {
+    bool              admissible = true;
+    dealii::Point<dim> position;
+    double            density = 0., internal_energy = 0.;
+  };
+
+  /// What the operator needs beyond the mesh: EOS, flux, boundaries.
+  template <int dim>
+  struct OperatorSettings
+  {
+    std::shared_ptr<const eos::EquationOfState> eos;
+    physics::NumericalFlux flux = physics::NumericalFlux::hllc;
+    BoundaryDescriptor<dim> boundaries;
+  };
+
+
+  /**
+   * The semi-discrete DG operator of the Euler equations,
+   * \f$ \frac{d w_h}{dt} = M^{-1} R(t, w_h) \f$, on FE_DGQ(k) with
+   * MatrixFree, seen by the time integrator and the driver through this
+   * degree-independent interface. Each degree is its own instantiation of
+   * DGOperator (dg_operator.templates.h); create_dg_operator() picks it.
+   */
+  template <int dim>
+  class DGOperatorBase
+  {
+  public:
+    using MatrixFreeType = dealii::MatrixFree<dim, double, VectorizedNumber>;
+
+    virtual ~DGOperatorBase() = default;
+
+    /// Sets up MatrixFree on a DG DoFHandler (dim + 2 components).
+    virtual void
+    reinit(const dealii::Mapping<dim> &mapping,
+           const dealii::DoFHandler<dim> &dof_handler) = 0;
+
+    virtual void
+    initialize_vector(VectorType &vector) const = 0;
+
+    /// dst = M^{-1} R(time, src).
+    virtual void
+    apply(double time, const VectorType &src, VectorType &dst) const = 0;
+
+    /// L2 projection of a conserved-state function onto the DG space.
+    virtual void
+    project(const dealii::Function<dim> &conserved_state,
+            VectorType                  &dst) const = 0;
+
+    /**
+     * Largest stable step for the given Courant number,
+     * \f$\Delta t = C / ((2k+1) \max_q \sum_d (|u_d| + c)/h_d)\f$
+     * (the per-direction rate is measured with the inverse Jacobian), and a
+     * check of every quadrature-point state.
+     */
+    virtual double
+    compute_time_step(const VectorType          &solution,
+                      double                     courant,
+                      AdmissibilityReport<dim> &report) const = 0;
+
+    virtual SolutionIntegrals<dim>
+    compute_integrals(const VectorType &solution) const = 0;
+
+    virtual const MatrixFreeType &
+    get_matrix_free() const = 0;
+
+    virtual unsigned int
+    degree() const = 0;
+  };
+
+
+  /// Builds the operator of one compiled degree (dg_operator_<dim>d_p<k>.cc).
+  template <int dim, int degree>
+  std::unique_ptr<DGOperatorBase<dim>>
+  make_dg_operator(const OperatorSettings<dim> &settings);
+
+  /// Builds the operator of a degree chosen at run time, 0..REGOLITH_MAX_DEGREE.
+  template <int dim>
+  std::unique_ptr<DGOperatorBase<dim>>
+  create_dg_operator(unsigned int degree, const OperatorSettings<dim> &settings);
+} // namespace regolith::dg

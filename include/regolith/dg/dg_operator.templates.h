@@ -1,0 +1,573 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#pragma once
+
+#include <deal.II/base/aligned_vector.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/quadrature_lib.h>
+
+#include <deal.II/lac/affine_constraints.h>
+
+#include <deal.II/matrix_free/fe_evaluation.h>
+#include <deal.II/matrix_free/operators.h>
+
+#include <regolith/dg/dg_operator.h>
+#include <regolith/physics/conserved_state.h>
+#include <regolith/physics/numerical_flux.h>
+
+#include <limits>
+
+namespace regolith::dg
+{
+  /**
+   * DG operator of polynomial degree k. Cell and face integrals use
+   * k + 2 Gauss points per direction (over-integration of the nonlinear
+   * flux); the inverse mass matrix and projections use k + 1 points,
+   * where the tensor-product inverse is exact (Kronbichler & Kormann 2019).
+   *
+   * The EOS is called once per cell or face batch on arrays of quadrature
+   * point values: this is the one place where a thermodynamic or
+   * constitutive closure enters the operator.
+   */
+  template <int dim, int k>
+  class DGOperator : public DGOperatorBase<dim>
+  {
+  public:
+    static constexpr int fe_degree = k;
+    using State                       = physics::ConservedState<dim>;
+    static constexpr int n_components = State::n_components;
+    static constexpr int n_q_1d       = k + 2;
+    using Number                      = VectorizedNumber;
+    using MatrixFreeType = typename DGOperatorBase<dim>::MatrixFreeType;
+    using CellEvaluation =
+      dealii::FEEvaluation<dim, k, n_q_1d, n_components, double, Number>;
+    using FaceEvaluation = dealii::
+      FEFaceEvaluation<dim, k, n_q_1d, n_components, double, Number>;
+    using MassEvaluation = dealii::
+      FEEvaluation<dim, k, k + 1, n_components, double, Number>;
+    using StateTensor = dealii::Tensor<1, n_components, Number>;
+
+    explicit DGOperator(const OperatorSettings<dim> &settings);
+
+    void
+    reinit(const dealii::Mapping<dim>    &mapping,
+           const dealii::DoFHandler<dim> &dof_handler) override;
+
+    void
+    initialize_vector(VectorType &vector) const override;
+
+    void
+    apply(double time, const VectorType &src, VectorType &dst) const override;
+
+    void
+    project(const dealii::Function<dim> &conserved_state,
+            VectorType                  &dst) const override;
+
+    double
+    compute_time_step(const VectorType         &solution,
+                      double                    courant,
+                      AdmissibilityReport<dim> &report) const override;
+
+    SolutionIntegrals<dim>
+    compute_integrals(const VectorType &solution) const override;
+
+    const MatrixFreeType &
+    get_matrix_free() const override
+    {
+      return matrix_free;
+    }
+
+    unsigned int
+    degree() const override
+    {
+      return static_cast<unsigned int>(fe_degree);
+    }
+
+  private:
+    using CellRange = std::pair<unsigned int, unsigned int>;
+
+    void
+    local_apply_cell(const MatrixFreeType &,
+                     VectorType       &dst,
+                     const VectorType &src,
+                     const CellRange  &cell_range) const;
+    void
+    local_apply_face(const MatrixFreeType &,
+                     VectorType       &dst,
+                     const VectorType &src,
+                     const CellRange  &face_range) const;
+    void
+    local_apply_boundary_face(const MatrixFreeType &,
+                              VectorType       &dst,
+                              const VectorType &src,
+                              const CellRange  &face_range) const;
+    void
+    local_apply_inverse_mass(const MatrixFreeType &,
+                             VectorType       &dst,
+                             const VectorType &src,
+                             const CellRange  &cell_range) const;
+
+    /**
+     * Fills density, internal energy, pressure and sound speed at the @p n
+     * points of @p values, with one EOS call for the batch.
+     */
+    void
+    evaluate_closure(const unsigned int  n,
+                     const StateTensor  *values,
+                     Number             *pressure,
+                     Number             *sound_speed) const;
+
+    /// The exterior state on a non-periodic boundary face point.
+    StateTensor
+    boundary_state(BoundaryType                             type,
+                   dealii::types::boundary_id               id,
+                   const StateTensor                       &w_m,
+                   const dealii::Tensor<1, dim, Number>    &normal,
+                   const dealii::Point<dim, Number>        &point) const;
+
+    OperatorSettings<dim> settings;
+    MatrixFreeType        matrix_free;
+    mutable double        evaluation_time = 0.;
+
+    // Scratch space per batch, sized once in reinit(): no allocation in the
+    // loops. The loops run without threads (MPI parallelism only).
+    mutable dealii::AlignedVector<StateTensor> values_m, values_p;
+    mutable dealii::AlignedVector<Number> rho, e, p_m, p_p, c_m, c_p;
+  };
+
+
+
+  template <int dim, int k>
+  DGOperator<dim, k>::DGOperator(const OperatorSettings<dim> &settings)
+    : settings(settings)
+  {}
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::reinit(const dealii::Mapping<dim>    &mapping,
+                                  const dealii::DoFHandler<dim> &dof_handler)
+  {
+    using namespace dealii;
+    typename MatrixFreeType::AdditionalData data;
+    data.tasks_parallel_scheme = MatrixFreeType::AdditionalData::none;
+    data.mapping_update_flags =
+      update_gradients | update_JxW_values | update_quadrature_points |
+      update_values;
+    data.mapping_update_flags_inner_faces =
+      update_JxW_values | update_quadrature_points | update_normal_vectors |
+      update_values;
+    data.mapping_update_flags_boundary_faces =
+      data.mapping_update_flags_inner_faces;
+
+    const AffineConstraints<double> no_constraints;
+    const std::vector<Quadrature<1>> quadratures = {QGauss<1>(n_q_1d),
+                                                    QGauss<1>(k + 1)};
+    matrix_free.reinit(mapping, dof_handler, no_constraints, quadratures, data);
+
+    const unsigned int n_q_max = Utilities::pow(n_q_1d, dim);
+    for (auto *v : {&values_m, &values_p})
+      v->resize(n_q_max);
+    for (auto *v : {&rho, &e, &p_m, &p_p, &c_m, &c_p})
+      v->resize(n_q_max);
+  }
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::initialize_vector(VectorType &vector) const
+  {
+    matrix_free.initialize_dof_vector(vector);
+  }
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::evaluate_closure(const unsigned int n,
+                                            const StateTensor *values,
+                                            Number            *pressure,
+                                            Number            *sound_speed) const
+  {
+    for (unsigned int q = 0; q < n; ++q)
+      {
+        rho[q] = values[q][State::density];
+        e[q]   = physics::specific_internal_energy<dim>(values[q]);
+      }
+    settings.eos->pressure_and_sound_speed(
+      n, rho.data(), e.data(), pressure, sound_speed);
+  }
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::apply(const double      time,
+                                 const VectorType &src,
+                                 VectorType       &dst) const
+  {
+    evaluation_time = time;
+    matrix_free.loop(&DGOperator::local_apply_cell,
+                     &DGOperator::local_apply_face,
+                     &DGOperator::local_apply_boundary_face,
+                     this,
+                     dst,
+                     src,
+                     true,
+                     MatrixFreeType::DataAccessOnFaces::values,
+                     MatrixFreeType::DataAccessOnFaces::values);
+    matrix_free.cell_loop(&DGOperator::local_apply_inverse_mass,
+                          this,
+                          dst,
+                          dst);
+  }
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::local_apply_cell(const MatrixFreeType &,
+                                            VectorType       &dst,
+                                            const VectorType &src,
+                                            const CellRange  &cell_range) const
+  {
+    CellEvaluation phi(matrix_free);
+    for (unsigned int cell = cell_range.first; cell < cell_range.second; ++cell)
+      {
+        phi.reinit(cell);
+        phi.gather_evaluate(src, dealii::EvaluationFlags::values);
+        const unsigned int n_q = phi.n_q_points;
+        for (unsigned int q = 0; q < n_q; ++q)
+          values_m[q] = phi.get_value(q);
+        evaluate_closure(n_q, values_m.data(), p_m.data(), c_m.data());
+        for (unsigned int q = 0; q < n_q; ++q)
+          phi.submit_gradient(physics::euler_flux<dim>(values_m[q], p_m[q]),
+                              q);
+        phi.integrate_scatter(dealii::EvaluationFlags::gradients, dst);
+      }
+  }
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::local_apply_face(const MatrixFreeType &,
+                                            VectorType       &dst,
+                                            const VectorType &src,
+                                            const CellRange  &face_range) const
+  {
+    FaceEvaluation phi_m(matrix_free, true);
+    FaceEvaluation phi_p(matrix_free, false);
+    for (unsigned int face = face_range.first; face < face_range.second; ++face)
+      {
+        phi_m.reinit(face);
+        phi_p.reinit(face);
+        phi_m.gather_evaluate(src, dealii::EvaluationFlags::values);
+        phi_p.gather_evaluate(src, dealii::EvaluationFlags::values);
+        const unsigned int n_q = phi_m.n_q_points;
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            values_m[q] = phi_m.get_value(q);
+            values_p[q] = phi_p.get_value(q);
+          }
+        evaluate_closure(n_q, values_m.data(), p_m.data(), c_m.data());
+        evaluate_closure(n_q, values_p.data(), p_p.data(), c_p.data());
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            const StateTensor flux =
+              physics::numerical_flux<dim>(settings.flux,
+                                           values_m[q],
+                                           values_p[q],
+                                           p_m[q],
+                                           p_p[q],
+                                           c_m[q],
+                                           c_p[q],
+                                           phi_m.get_normal_vector(q));
+            phi_m.submit_value(-flux, q);
+            phi_p.submit_value(flux, q);
+          }
+        phi_m.integrate_scatter(dealii::EvaluationFlags::values, dst);
+        phi_p.integrate_scatter(dealii::EvaluationFlags::values, dst);
+      }
+  }
+
+
+
+  template <int dim, int k>
+  typename DGOperator<dim, k>::StateTensor
+  DGOperator<dim, k>::boundary_state(
+    const BoundaryType                    type,
+    const dealii::types::boundary_id      id,
+    const StateTensor                    &w_m,
+    const dealii::Tensor<1, dim, Number> &normal,
+    const dealii::Point<dim, Number>     &point) const
+  {
+    StateTensor w_p = w_m;
+    if (type == BoundaryType::reflective_wall)
+      {
+        // Mirror state: same density and energy, normal momentum reversed.
+        Number m_n = Number();
+        for (unsigned int d = 0; d < dim; ++d)
+          m_n += w_m[1 + d] * normal[d];
+        for (unsigned int d = 0; d < dim; ++d)
+          w_p[1 + d] -= Number(2.) * m_n * normal[d];
+      }
+    else if (type == BoundaryType::inflow)
+      {
+        const dealii::Function<dim> &function =
+          *settings.boundaries.inflow_states.at(id);
+        dealii::Vector<double> value(n_components);
+        for (unsigned int v = 0; v < Number::size(); ++v)
+          {
+            dealii::Point<dim> x;
+            for (unsigned int d = 0; d < dim; ++d)
+              x[d] = point[d][v];
+            function.vector_value(x, value);
+            for (unsigned int c = 0; c < n_components; ++c)
+              w_p[c][v] = value[c];
+          }
+      }
+    // outflow: w_p = w_m, the flux is the interior physical flux.
+    return w_p;
+  }
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::local_apply_boundary_face(
+    const MatrixFreeType &,
+    VectorType       &dst,
+    const VectorType &src,
+    const CellRange  &face_range) const
+  {
+    FaceEvaluation phi(matrix_free, true);
+    for (unsigned int face = face_range.first; face < face_range.second; ++face)
+      {
+        phi.reinit(face);
+        phi.gather_evaluate(src, dealii::EvaluationFlags::values);
+        const auto id   = matrix_free.get_boundary_id(face);
+        const auto type = settings.boundaries.type(id);
+        const unsigned int n_q = phi.n_q_points;
+        if (type == BoundaryType::inflow)
+          settings.boundaries.inflow_states.at(id)->set_time(evaluation_time);
+
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            values_m[q] = phi.get_value(q);
+            values_p[q] = boundary_state(type,
+                                         id,
+                                         values_m[q],
+                                         phi.get_normal_vector(q),
+                                         phi.quadrature_point(q));
+          }
+        evaluate_closure(n_q, values_m.data(), p_m.data(), c_m.data());
+        evaluate_closure(n_q, values_p.data(), p_p.data(), c_p.data());
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            StateTensor flux;
+            if (type == BoundaryType::outflow)
+              flux = physics::euler_normal_flux<dim>(values_m[q],
+                                                     p_m[q],
+                                                     phi.get_normal_vector(q));
+            else
+              flux = physics::numerical_flux<dim>(settings.flux,
+                                                  values_m[q],
+                                                  values_p[q],
+                                                  p_m[q],
+                                                  p_p[q],
+                                                  c_m[q],
+                                                  c_p[q],
+                                                  phi.get_normal_vector(q));
+            phi.submit_value(-flux, q);
+          }
+        phi.integrate_scatter(dealii::EvaluationFlags::values, dst);
+      }
+  }
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::local_apply_inverse_mass(
+    const MatrixFreeType &,
+    VectorType       &dst,
+    const VectorType &src,
+    const CellRange  &cell_range) const
+  {
+    MassEvaluation phi(matrix_free, 0, 1);
+    dealii::MatrixFreeOperators::
+      CellwiseInverseMassMatrix<dim, k, n_components, double, Number>
+        inverse(phi);
+    for (unsigned int cell = cell_range.first; cell < cell_range.second; ++cell)
+      {
+        phi.reinit(cell);
+        phi.read_dof_values(src);
+        inverse.apply(phi.begin_dof_values(), phi.begin_dof_values());
+        phi.set_dof_values(dst);
+      }
+  }
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::project(const dealii::Function<dim> &function,
+                                   VectorType                  &dst) const
+  {
+    MassEvaluation phi(matrix_free, 0, 1);
+    dealii::MatrixFreeOperators::
+      CellwiseInverseMassMatrix<dim, k, n_components, double, Number>
+                           inverse(phi);
+    dealii::Vector<double> value(n_components);
+    for (unsigned int cell = 0; cell < matrix_free.n_cell_batches(); ++cell)
+      {
+        phi.reinit(cell);
+        for (unsigned int q = 0; q < phi.n_q_points; ++q)
+          {
+            const auto  point = phi.quadrature_point(q);
+            StateTensor w;
+            for (unsigned int v = 0; v < Number::size(); ++v)
+              {
+                dealii::Point<dim> x;
+                for (unsigned int d = 0; d < dim; ++d)
+                  x[d] = point[d][v];
+                function.vector_value(x, value);
+                for (unsigned int c = 0; c < n_components; ++c)
+                  w[c][v] = value[c];
+              }
+            phi.submit_dof_value(w, q);
+          }
+        inverse.transform_from_q_points_to_basis(n_components,
+                                                 phi.begin_dof_values(),
+                                                 phi.begin_dof_values());
+        phi.set_dof_values(dst);
+      }
+  }
+
+
+
+  template <int dim, int k>
+  double
+  DGOperator<dim, k>::compute_time_step(
+    const VectorType         &solution,
+    const double              courant,
+    AdmissibilityReport<dim> &report) const
+  {
+    CellEvaluation phi(matrix_free);
+    double         max_rate = 0.;
+    report                  = AdmissibilityReport<dim>();
+    for (unsigned int cell = 0; cell < matrix_free.n_cell_batches(); ++cell)
+      {
+        phi.reinit(cell);
+        phi.gather_evaluate(solution, dealii::EvaluationFlags::values);
+        const unsigned int n_q = phi.n_q_points;
+        for (unsigned int q = 0; q < n_q; ++q)
+          values_m[q] = phi.get_value(q);
+        evaluate_closure(n_q, values_m.data(), p_m.data(), c_m.data());
+
+        const unsigned int n_lanes =
+          matrix_free.n_active_entries_per_cell_batch(cell);
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            const auto   u     = physics::velocity<dim>(values_m[q]);
+            const auto   inv_j = phi.inverse_jacobian(q);
+            Number       rate  = Number();
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                Number u_ref = Number(), row_norm = Number();
+                for (unsigned int j = 0; j < dim; ++j)
+                  {
+                    u_ref += inv_j[d][j] * u[j];
+                    row_norm += inv_j[d][j] * inv_j[d][j];
+                  }
+                rate += std::abs(u_ref) + c_m[q] * std::sqrt(row_norm);
+              }
+            for (unsigned int v = 0; v < n_lanes; ++v)
+              {
+                max_rate = std::max(max_rate, rate[v]);
+                const double density = values_m[q][0][v];
+                const double energy  = e[q][v];
+                const bool   good = settings.eos->is_admissible(density, energy) &&
+                                  std::isfinite(rate[v]);
+                if (!good && report.admissible)
+                  {
+                    report.admissible = false;
+                    const auto x      = phi.quadrature_point(q);
+                    for (unsigned int d = 0; d < dim; ++d)
+                      report.position[d] = x[d][v];
+                    report.density         = density;
+                    report.internal_energy = energy;
+                  }
+              }
+          }
+      }
+    max_rate = dealii::Utilities::MPI::max(
+      max_rate, matrix_free.get_dof_handler().get_communicator());
+    const double dt = courant / ((2. * fe_degree + 1.) * max_rate);
+    return std::isfinite(dt) ? dt : 0.;
+  }
+
+
+
+  template <int dim, int k>
+  SolutionIntegrals<dim>
+  DGOperator<dim, k>::compute_integrals(const VectorType &solution) const
+  {
+    CellEvaluation phi(matrix_free);
+    double         sums[n_components] = {};
+    double         min_rho = std::numeric_limits<double>::max(),
+           max_rho         = -std::numeric_limits<double>::max(),
+           min_p           = std::numeric_limits<double>::max(),
+           max_p           = -std::numeric_limits<double>::max();
+    for (unsigned int cell = 0; cell < matrix_free.n_cell_batches(); ++cell)
+      {
+        phi.reinit(cell);
+        phi.gather_evaluate(solution, dealii::EvaluationFlags::values);
+        const unsigned int n_q = phi.n_q_points;
+        for (unsigned int q = 0; q < n_q; ++q)
+          values_m[q] = phi.get_value(q);
+        evaluate_closure(n_q, values_m.data(), p_m.data(), c_m.data());
+        const unsigned int n_lanes =
+          matrix_free.n_active_entries_per_cell_batch(cell);
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            const Number jxw = phi.JxW(q);
+            for (unsigned int v = 0; v < n_lanes; ++v)
+              {
+                for (unsigned int c = 0; c < n_components; ++c)
+                  sums[c] += values_m[q][c][v] * jxw[v];
+                min_rho = std::min(min_rho, values_m[q][0][v]);
+                max_rho = std::max(max_rho, values_m[q][0][v]);
+                min_p   = std::min(min_p, p_m[q][v]);
+                max_p   = std::max(max_p, p_m[q][v]);
+              }
+          }
+      }
+    const MPI_Comm comm = matrix_free.get_dof_handler().get_communicator();
+    dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(sums,
+                                                                n_components),
+                                comm,
+                                dealii::ArrayView<double>(sums, n_components));
+    SolutionIntegrals<dim> result;
+    result.mass = sums[State::density];
+    for (unsigned int d = 0; d < dim; ++d)
+      result.momentum[d] = sums[State::first_momentum + d];
+    result.energy       = sums[State::energy];
+    result.min_density  = dealii::Utilities::MPI::min(min_rho, comm);
+    result.max_density  = dealii::Utilities::MPI::max(max_rho, comm);
+    result.min_pressure = dealii::Utilities::MPI::min(min_p, comm);
+    result.max_pressure = dealii::Utilities::MPI::max(max_p, comm);
+    return result;
+  }
+
+
+  template <int dim, int k>
+  std::unique_ptr<DGOperatorBase<dim>>
+  make_dg_operator(const OperatorSettings<dim> &settings)
+  {
+    return std::make_unique<DGOperator<dim, k>>(settings);
+  }
+} // namespace regolith::dg
