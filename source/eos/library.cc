@@ -3,7 +3,9 @@
 #include <regolith/base/exceptions.h>
 #include <regolith/eos/ideal_gas.h>
 #include <regolith/eos/library.h>
+#include <regolith/eos/mie_gruneisen.h>
 #include <regolith/eos/stiffened_gas.h>
+#include <regolith/eos/tillotson.h>
 
 #include <functional>
 
@@ -38,7 +40,9 @@ namespace regolith::eos
     entries()
     {
       static const std::vector<Entry> list = {make_entry<IdealGas>(),
-                                              make_entry<StiffenedGas>()};
+                                              make_entry<StiffenedGas>(),
+                                              make_entry<Tillotson>(),
+                                              make_entry<MieGruneisen>()};
       return list;
     }
 

@@ -1,0 +1,296 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#include <regolith/base/exceptions.h>
+#include <regolith/eos/coefficient_entry.h>
+#include <regolith/eos/tillotson.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace regolith::eos
+{
+  namespace
+  {
+    /// PHYSICS_NOTES §1 table, SI. CI/CM: paper Table 1 with basalt E0, Eiv,
+    /// Ecv (not given in the paper; an assumption, see doc/materials.md).
+    const std::map<std::string, TillotsonCoefficients> &
+    sets()
+    {
+      static const std::map<std::string, TillotsonCoefficients> s = {
+        {"CI/CM chondrite",
+         {2500., 24.2e9, 60.e9, 0.5, 0.47, 5., 5., 487.e6, 4.72e6, 18.2e6}},
+        {"basalt",
+         {2700., 26.7e9, 26.7e9, 0.5, 1.5, 5., 5., 487.e6, 4.72e6, 18.2e6}},
+        {"granite",
+         {2680., 18.e9, 18.e9, 0.5, 1.3, 5., 5., 16.e6, 3.5e6, 18.e6}},
+        {"iron",
+         {7800., 128.e9, 105.e9, 0.5, 1.5, 5., 5., 9.5e6, 2.4e6, 8.67e6}},
+        {"water",
+         {998., 2.18e9, 13.25e9, 0.7, 0.15, 10., 5., 7.e6, 0.419e6, 2.69e6}}};
+      return s;
+    }
+
+    /// Entry name, unit, member pointer of each coefficient.
+    struct CoefficientInfo
+    {
+      const char *entry;
+      const char *unit;
+      double TillotsonCoefficients::*member;
+    };
+    const CoefficientInfo coefficient_info[] = {
+      {"Reference density", "kg/m^3, > 0", &TillotsonCoefficients::rho0},
+      {"A", "Pa, > 0", &TillotsonCoefficients::A},
+      {"B", "Pa, >= 0", &TillotsonCoefficients::B},
+      {"a", "dimensionless, >= 0", &TillotsonCoefficients::a},
+      {"b", "dimensionless, >= 0", &TillotsonCoefficients::b},
+      {"alpha", "dimensionless, >= 0", &TillotsonCoefficients::alpha},
+      {"beta", "dimensionless, >= 0", &TillotsonCoefficients::beta},
+      {"E0", "J/kg, > 0", &TillotsonCoefficients::E0},
+      {"Eiv", "J/kg, 0 < Eiv < Ecv", &TillotsonCoefficients::Eiv},
+      {"Ecv", "J/kg, > Eiv", &TillotsonCoefficients::Ecv}};
+  } // namespace
+
+
+  Tillotson::Tillotson()
+  {
+    set_coefficients(sets().at("CI/CM chondrite"));
+  }
+
+
+  std::string
+  Tillotson::parameter_set_names()
+  {
+    std::string names;
+    for (const auto &s : sets())
+      names += (names.empty() ? "" : "|") + s.first;
+    return names;
+  }
+
+
+  TillotsonCoefficients
+  Tillotson::parameter_set(const std::string &set_name)
+  {
+    const auto it = sets().find(set_name);
+    if (it == sets().end())
+      throw InputError("unknown Tillotson parameter set '" + set_name + "'");
+    return it->second;
+  }
+
+
+  void
+  Tillotson::set_coefficients(const TillotsonCoefficients &c)
+  {
+    static_cast<TillotsonCoefficients &>(*this) = c;
+    isentrope.initialize(
+      [this](const double rho, const double E) {
+        double P, P_rho, P_E;
+        pressure_and_derivatives(rho, E, P, P_rho, P_E);
+        return P;
+      },
+      rho0);
+  }
+
+
+  void
+  Tillotson::pressure_and_derivatives(const double rho,
+                                      const double E,
+                                      double      &P,
+                                      double      &P_rho,
+                                      double      &P_E) const
+  {
+    const double eta   = rho / rho0;
+    const double mu    = eta - 1.;
+    const double omega = 1. + E / (E0 * eta * eta);
+
+    // Compressed/cold form and its derivatives (PHYSICS_NOTES §1).
+    double Pc     = (a + b / omega) * rho * E + A * mu + B * mu * mu;
+    double Pc_E   = rho * (a + b / (omega * omega));
+    double Pc_rho = (a + b / omega) * E +
+                    2. * b * E * (omega - 1.) / (omega * omega) +
+                    (A + 2. * B * mu) / rho0;
+
+    // Tension cutoff: ramp Pc (used in regions 2, 3) linearly to 0
+    // between eta_cut and eta_zero.
+    if (tension_cutoff_start > 0. && eta < tension_cutoff_start)
+      {
+        const double width = tension_cutoff_start - tension_cutoff_zero;
+        const double r =
+          eta <= tension_cutoff_zero ? 0. : (eta - tension_cutoff_zero) / width;
+        const double dr_drho =
+          eta <= tension_cutoff_zero ? 0. : 1. / (rho0 * width);
+        Pc_rho = r * Pc_rho + Pc * dr_drho;
+        Pc_E   = r * Pc_E;
+        Pc     = r * Pc;
+      }
+
+    if (eta >= 1. || E <= Eiv)
+      {
+        P     = Pc;
+        P_rho = Pc_rho;
+        P_E   = Pc_E;
+      }
+    else
+      {
+        // Expanded/hot form.
+        const double z  = 1. / eta - 1.;
+        const double X  = std::exp(-alpha * z * z);
+        const double Y  = std::exp(-beta * z);
+        const double Pe = a * rho * E + (b * rho * E / omega + A * mu * Y) * X;
+        const double Pe_E = a * rho + X * b * rho / (omega * omega);
+        const double Pe_rho =
+          a * E +
+          X * (b * E * (3. * omega - 2.) / (omega * omega) +
+               A * Y * (1. / rho0 + mu * beta / (eta * rho))) +
+          (b * rho * E / omega + A * mu * Y) * X * 2. * alpha * z / (eta * rho);
+        if (E >= Ecv)
+          {
+            P     = Pe;
+            P_rho = Pe_rho;
+            P_E   = Pe_E;
+          }
+        else
+          {
+            // Hybrid: linear blend in E, true derivative incl. dw/dE.
+            const double w = (E - Eiv) / (Ecv - Eiv);
+            P              = w * Pe + (1. - w) * Pc;
+            P_rho          = w * Pe_rho + (1. - w) * Pc_rho;
+            P_E = w * Pe_E + (1. - w) * Pc_E + (Pe - Pc) / (Ecv - Eiv);
+          }
+      }
+
+    if (P < minimum_pressure)
+      {
+        P     = minimum_pressure;
+        P_rho = 0.;
+        P_E   = 0.;
+      }
+  }
+
+
+  double
+  Tillotson::internal_energy_point(const double rho, const double p) const
+  {
+    // Bracketed secant/bisection (Illinois); P is continuous in E.
+    const auto f = [&](const double E) {
+      double P, P_rho, P_E;
+      pressure_and_derivatives(rho, E, P, P_rho, P_E);
+      return P - p;
+    };
+    double lo = 0.999 * minimum_internal_energy(rho), hi = std::max(1e3, Ecv);
+    double f_lo = f(lo), f_hi = f(hi);
+    for (unsigned int k = 0; k < 200 && f_hi < 0.; ++k)
+      {
+        lo   = hi;
+        f_lo = f_hi;
+        hi *= 2.;
+        f_hi = f(hi);
+      }
+    if (f_lo > 0. || f_hi < 0.)
+      return std::numeric_limits<double>::quiet_NaN();
+    int side = 0;
+    for (unsigned int k = 0; k < 200; ++k)
+      {
+        const double E  = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+        const double fE = f(E);
+        if (std::abs(fE) <= 1e-13 * (std::abs(p) + A) ||
+            hi - lo < 1e-14 * std::abs(hi))
+          return E;
+        if ((fE > 0.) == (f_hi > 0.))
+          {
+            hi   = E;
+            f_hi = fE;
+            if (side == -1)
+              f_lo *= 0.5;
+            side = -1;
+          }
+        else
+          {
+            lo   = E;
+            f_lo = fE;
+            if (side == +1)
+              f_hi *= 0.5;
+            side = +1;
+          }
+      }
+    return 0.5 * (lo + hi);
+  }
+
+
+  void
+  Tillotson::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.declare_entry("Parameter set",
+                      "CI/CM chondrite",
+                      dealii::Patterns::Selection(parameter_set_names()),
+                      "Named coefficient set (PHYSICS_NOTES §1). CI/CM "
+                      "chondrite is the paper's Table 1 with the basalt E0, "
+                      "Eiv, Ecv (487, 4.72, 18.2 MJ/kg), which the paper does "
+                      "not give. Each coefficient below may override it.");
+    for (const auto &info : coefficient_info)
+      declare_coefficient_entry(prm, info.entry, info.unit);
+    prm.declare_entry("Sound speed floor fraction",
+                      "0.5",
+                      dealii::Patterns::Double(0., 1.),
+                      "f_c in c >= f_c sqrt(A/rho0), dimensionless, [0, 1] "
+                      "(0.5 as in sphlatch; 1 as in SWIFT; 0 disables).");
+    prm.declare_entry("Tension cutoff start",
+                      "0.85",
+                      dealii::Patterns::Double(0., 1.),
+                      "eta_cut = rho/rho0 below which the cold pressure in "
+                      "the expanded regions is ramped linearly to zero, "
+                      "dimensionless, [0, 1); 0 disables the cutoff.");
+    prm.declare_entry("Tension cutoff zero",
+                      "0.8",
+                      dealii::Patterns::Double(0., 1.),
+                      "eta_zero < eta_cut at which the ramped cold pressure "
+                      "reaches zero, dimensionless, [0, eta_cut).");
+    prm.declare_entry("Minimum pressure",
+                      "-1e300",
+                      dealii::Patterns::Double(),
+                      "Pressure floor P_min in Pa (e.g. minus the spall "
+                      "strength, or 0 for granular material); -1e300 "
+                      "disables.");
+    prm.declare_entry("Specific heat",
+                      "800",
+                      dealii::Patterns::Double(0.),
+                      "Constant c_v in J/(kg K), > 0, used only by the EOS's "
+                      "own rough temperature; materials use the thermal "
+                      "model instead.");
+  }
+
+
+  void
+  Tillotson::parse_parameters(dealii::ParameterHandler &prm,
+                              const std::string        &path)
+  {
+    TillotsonCoefficients c = parameter_set(prm.get("Parameter set"));
+    for (const auto &info : coefficient_info)
+      c.*info.member =
+        get_coefficient_entry(prm, info.entry, path, c.*info.member);
+    check_input(c.rho0 > 0., path + "/Reference density", "must be > 0 kg/m^3");
+    check_input(c.A > 0., path + "/A", "must be > 0 Pa");
+    check_input(c.B >= 0., path + "/B", "must be >= 0 Pa");
+    check_input(c.a >= 0. && c.b >= 0., path + "/a, b", "must be >= 0");
+    check_input(c.alpha >= 0. && c.beta >= 0.,
+                path + "/alpha, beta",
+                "must be >= 0");
+    check_input(c.E0 > 0., path + "/E0", "must be > 0 J/kg");
+    check_input(c.Eiv > 0., path + "/Eiv", "must be > 0 J/kg");
+    check_input(c.Eiv < c.Ecv,
+                path + "/Eiv",
+                "must be < Ecv (got Eiv = " + std::to_string(c.Eiv) +
+                  ", Ecv = " + std::to_string(c.Ecv) + " J/kg)");
+    sound_speed_floor_fraction = prm.get_double("Sound speed floor fraction");
+    tension_cutoff_start       = prm.get_double("Tension cutoff start");
+    tension_cutoff_zero        = prm.get_double("Tension cutoff zero");
+    minimum_pressure           = prm.get_double("Minimum pressure");
+    specific_heat              = prm.get_double("Specific heat");
+    check_input(tension_cutoff_start == 0. ||
+                  tension_cutoff_zero < tension_cutoff_start,
+                path + "/Tension cutoff zero",
+                "must be < Tension cutoff start");
+    check_input(specific_heat > 0., path + "/Specific heat", "must be > 0");
+    set_coefficients(c);
+  }
+} // namespace regolith::eos
