@@ -60,6 +60,7 @@ namespace regolith::eos
         return P;
       },
       rho0,
+      0.,
       0.5,
       1. / (1. - 0.9 / s));
   }

@@ -10,6 +10,7 @@ namespace regolith::eos
   ReferenceIsentrope::initialize(
     const std::function<double(double, double)> &pressure,
     const double                                 rho0_in,
+    const double                                 e0,
     const double                                 eta_min,
     const double                                 eta_max,
     const unsigned int                           n_intervals)
@@ -31,7 +32,7 @@ namespace regolith::eos
       static_cast<unsigned int>(std::lround((0. - x_min) / dx));
     {
       const double x_target = x_min + i0 * dx;
-      double       e        = 0.;
+      double       e        = e0;
       const double h        = x_target; // from x = 0 to the node
       const double k1       = rhs(0., e);
       const double k2       = rhs(0.5 * h, e + 0.5 * h * k1);

@@ -110,18 +110,18 @@ namespace regolith::eos
                     2. * b * E * (omega - 1.) / (omega * omega) +
                     (A + 2. * B * mu) / rho0;
 
-    // Tension cutoff: ramp Pc (used in regions 2, 3) linearly to 0
-    // between eta_cut and eta_zero.
+    // Tension cutoff: ramp the cold terms A mu + B mu^2 of Pc (used in
+    // regions 2, 3) linearly to 0 between eta_cut and eta_zero; the
+    // thermal part (a + b/omega) rho E is kept.
     if (tension_cutoff_start > 0. && eta < tension_cutoff_start)
       {
         const double width = tension_cutoff_start - tension_cutoff_zero;
-        const double r =
-          eta <= tension_cutoff_zero ? 0. : (eta - tension_cutoff_zero) / width;
-        const double dr_drho =
-          eta <= tension_cutoff_zero ? 0. : 1. / (rho0 * width);
-        Pc_rho = r * Pc_rho + Pc * dr_drho;
-        Pc_E   = r * Pc_E;
-        Pc     = r * Pc;
+        const bool   zero  = eta <= tension_cutoff_zero;
+        const double r     = zero ? 0. : (eta - tension_cutoff_zero) / width;
+        const double dr    = zero ? 0. : 1. / (rho0 * width);
+        const double cold  = A * mu + B * mu * mu;
+        Pc += (r - 1.) * cold;
+        Pc_rho += (r - 1.) * (A + 2. * B * mu) / rho0 + cold * dr;
       }
 
     if (eta >= 1. || E <= Eiv)

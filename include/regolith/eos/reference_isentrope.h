@@ -10,7 +10,7 @@
 namespace regolith::eos
 {
   /**
-   * The reference isentrope \f$e_c(\rho)\f$ through \f$(\rho_0, e = 0)\f$,
+   * A reference isentrope \f$e_c(\rho)\f$ through \f$(\rho_0, e_0)\f$,
    * \f$de_c/d\rho = p(\rho, e_c)/\rho^2\f$ (PHYSICS_NOTES §5). It is the
    * "cold" energy that a temperature model subtracts from the specific
    * internal energy: \f$e_{th} = e - e_c(\rho)\f$.
@@ -27,11 +27,13 @@ namespace regolith::eos
 
     /**
      * Tabulate for \f$\rho/\rho_0 \in [\eta_{min}, \eta_{max}]\f$ with
-     * @p n_intervals intervals; @p pressure is \f$p(\rho, e)\f$ in Pa.
+     * @p n_intervals intervals; @p pressure is \f$p(\rho, e)\f$ in Pa and
+     * the isentrope passes through \f$(\rho_0, e_0)\f$.
      */
     void
     initialize(const std::function<double(double, double)> &pressure,
                double                                       rho0,
+               double                                       e0          = 0.,
                double                                       eta_min     = 0.3,
                double                                       eta_max     = 6.,
                unsigned int                                 n_intervals = 4000);

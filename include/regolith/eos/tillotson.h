@@ -42,9 +42,10 @@ namespace regolith::eos
    *
    * Treatments of the known defects (all documented in doc/materials.md):
    * a sound-speed floor \f$c \ge f_c\sqrt{A/\rho_0}\f$; a linear ramp of the
-   * cold pressure to zero between \f$\eta_{cut}\f$ and \f$\eta_{zero}\f$ in
-   * the expanded regions 2–3 (tension cutoff, as in SWIFT); an optional
-   * pressure floor \f$P \ge P_{min}\f$.
+   * cold terms \f$A\mu + B\mu^2\f$ of \f$P_c\f$ to zero between
+   * \f$\eta_{cut}\f$ and \f$\eta_{zero}\f$ in the expanded regions 2–3
+   * (tension cutoff; SWIFT ramps all of \f$P_c\f$, we keep its thermal
+   * part); an optional pressure floor \f$P \ge P_{min}\f$.
    */
   class Tillotson : public TillotsonCoefficients
   {
