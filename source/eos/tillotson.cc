@@ -7,9 +7,22 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <sstream>
 
 namespace regolith::eos
 {
+  namespace
+  {
+    /// A number in error messages, 6 significant digits.
+    std::string
+    format_number(const double v)
+    {
+      std::ostringstream s;
+      s << v;
+      return s.str();
+    }
+  } // namespace
+
   namespace
   {
     /// PHYSICS_NOTES §1 table, SI. CI/CM: paper Table 1 with basalt E0, Eiv,
@@ -271,16 +284,16 @@ namespace regolith::eos
     check_input(c.rho0 > 0., path + "/Reference density", "must be > 0 kg/m^3");
     check_input(c.A > 0., path + "/A", "must be > 0 Pa");
     check_input(c.B >= 0., path + "/B", "must be >= 0 Pa");
-    check_input(c.a >= 0. && c.b >= 0., path + "/a, b", "must be >= 0");
-    check_input(c.alpha >= 0. && c.beta >= 0.,
-                path + "/alpha, beta",
-                "must be >= 0");
+    check_input(c.a >= 0., path + "/a", "must be >= 0");
+    check_input(c.b >= 0., path + "/b", "must be >= 0");
+    check_input(c.alpha >= 0., path + "/alpha", "must be >= 0");
+    check_input(c.beta >= 0., path + "/beta", "must be >= 0");
     check_input(c.E0 > 0., path + "/E0", "must be > 0 J/kg");
     check_input(c.Eiv > 0., path + "/Eiv", "must be > 0 J/kg");
     check_input(c.Eiv < c.Ecv,
                 path + "/Eiv",
-                "must be < Ecv (got Eiv = " + std::to_string(c.Eiv) +
-                  ", Ecv = " + std::to_string(c.Ecv) + " J/kg)");
+                "must be < Ecv (got Eiv = " + format_number(c.Eiv) +
+                  ", Ecv = " + format_number(c.Ecv) + " J/kg)");
     sound_speed_floor_fraction = prm.get_double("Sound speed floor fraction");
     tension_cutoff_start       = prm.get_double("Tension cutoff start");
     tension_cutoff_zero        = prm.get_double("Tension cutoff zero");

@@ -3,8 +3,22 @@
 #include <regolith/base/exceptions.h>
 #include <regolith/material/breakage_parameters.h>
 
+#include <sstream>
+
 namespace regolith::material
 {
+  namespace
+  {
+    /// A number in error messages, 6 significant digits.
+    std::string
+    format_number(const double v)
+    {
+      std::ostringstream s;
+      s << v;
+      return s.str();
+    }
+  } // namespace
+
   namespace
   {
     struct Entry
@@ -162,9 +176,9 @@ namespace regolith::material
     check_input(m > 0., where("m"), "must be > 0");
     check_input(initial_porosity >= phi_min && initial_porosity <= phi_max,
                 where("Initial porosity"),
-                "must be in [phi_min, phi_max] = [" + std::to_string(phi_min) +
-                  ", " + std::to_string(phi_max) + "] (got " +
-                  std::to_string(initial_porosity) + ")");
+                "must be in [phi_min, phi_max] = [" + format_number(phi_min) +
+                  ", " + format_number(phi_max) + "] (got " +
+                  format_number(initial_porosity) + ")");
     check_input(friction >= 0., where("Friction coefficient"), "must be >= 0");
     check_input(dilatancy_bound > 0. && dilatancy_bound <= 1.,
                 where("Dilatancy bound"),

@@ -85,7 +85,8 @@ namespace regolith::material
       MaterialPoint           point(model, initial);
       std::vector<PathSample> rows{sample(point, 0.)};
       // Isotropic pre-compression to the confining strain.
-      const unsigned int n_pre = std::max(1u, settings.n_steps / 5);
+      const unsigned int n_pre =
+        settings.confining_strain > 0. ? std::max(1u, settings.n_steps / 5) : 0;
       for (unsigned int k = 1; k <= n_pre; ++k)
         {
           const double strain  = settings.confining_strain * k / n_pre;

@@ -5,6 +5,7 @@
 #include <regolith/material/material_point.h>
 
 #include <cmath>
+#include <sstream>
 
 namespace regolith::material
 {
@@ -49,8 +50,12 @@ namespace regolith::material
           break;
       }
     if (!std::isfinite(e_new))
-      throw UnphysicalStateError(
-        "material point: energy is not finite at t = " + std::to_string(t));
+      {
+        std::ostringstream message;
+        message << "material point: the energy is not finite at t = " << t
+                << " s (density " << rho_new << " kg/m^3)";
+        throw UnphysicalStateError(message.str());
+      }
     // Final evaluation at the converged energy.
     trial = current;
     model->update(k, rho_new, e_new, trial, r);

@@ -3,8 +3,22 @@
 #include <regolith/base/exceptions.h>
 #include <regolith/material/melt_curves.h>
 
+#include <sstream>
+
 namespace regolith::material
 {
+  namespace
+  {
+    /// A number in error messages, 6 significant digits.
+    std::string
+    format_number(const double v)
+    {
+      std::ostringstream s;
+      s << v;
+      return s.str();
+    }
+  } // namespace
+
   void
   MeltCurves::declare_parameters(dealii::ParameterHandler &prm)
   {
@@ -52,6 +66,6 @@ namespace regolith::material
                   path + "/Liquidus temperature at zero pressure",
                   "the liquidus must lie above the solidus on 0-200 GPa (it "
                   "falls below at " +
-                    std::to_string(P / 1e9) + " GPa)");
+                    format_number(P / 1e9) + " GPa)");
   }
 } // namespace regolith::material
