@@ -161,10 +161,15 @@ namespace regolith::dg
     data.mapping_update_flags_boundary_faces =
       data.mapping_update_flags_inner_faces;
 
-    const AffineConstraints<double> no_constraints;
+    // The vector forms of reinit(): one DoFHandler, two quadratures.
+    AffineConstraints<double> no_constraints;
+    no_constraints.close();
+    const std::vector<const DoFHandler<dim> *> dof_handlers = {&dof_handler};
+    const std::vector<const AffineConstraints<double> *> constraints = {
+      &no_constraints};
     const std::vector<Quadrature<1>> quadratures = {QGauss<1>(n_q_1d),
                                                     QGauss<1>(k + 1)};
-    matrix_free.reinit(mapping, dof_handler, no_constraints, quadratures, data);
+    matrix_free.reinit(mapping, dof_handlers, constraints, quadratures, data);
 
     const unsigned int n_q_max = Utilities::pow(n_q_1d, dim);
     for (auto *v : {&values_m, &values_p})

@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#pragma once
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <regolith/dg/time_integrator.h>
+#include <regolith/mesh/box_geometry.h>
+#include <regolith/postprocess/error_norms.h>
+#include <regolith/postprocess/line_probe.h>
+#include <regolith/problem/flow_problem.h>
+
+#include <optional>
+#include <string>
+
+namespace regolith::drivers
+{
+  /// What a run measured, for summary.json and refinement studies.
+  struct RunResult
+  {
+    unsigned long long n_cells = 0, n_dofs = 0;
+    unsigned int       n_steps = 0, n_rk_stages = 0;
+    double             final_time = 0., wall_time = 0., time_stepping_time = 0.;
+    double             throughput = 0.;
+    double             mass_change = 0., momentum_change = 0., energy_change = 0.;
+    std::optional<postprocess::ErrorNorms> errors;
+  };
+
+
+  /**
+   * The DG solver run from a parameter file: reads and validates every
+   * parameter in its constructor (so bad input fails before anything is
+   * written), then run() builds the mesh, integrates in time and writes the
+   * outputs.
+   */
+  template <int dim>
+  class DGDriver
+  {
+  public:
+    /// Declares Discretization, Time stepping, Output, Geometry,
+    /// Initial conditions, Boundary conditions and Refinement study.
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    DGDriver(dealii::ParameterHandler                   &prm,
+             std::shared_ptr<const eos::EquationOfState> eos,
+             MPI_Comm                                    comm);
+
+    /**
+     * Runs with @p extra_refinements added to Geometry/Global refinements;
+     * writes into @p directory (created here) if @p write_files.
+     */
+    RunResult
+    run(const std::string &directory,
+        unsigned int       extra_refinements,
+        bool               write_files) const;
+
+    /// The driver's entry point: a single run or a refinement study.
+    void
+    execute(const std::string &directory, unsigned int study_levels) const;
+
+  private:
+    void
+    print_report(const RunResult &result) const;
+
+    MPI_Comm                                    comm;
+    std::shared_ptr<const eos::EquationOfState> eos;
+    mesh::BoxGeometry<dim>                      geometry;
+    problem::FlowProblem<dim>                   problem;
+    postprocess::LineProbe<dim>                 line_probe;
+
+    unsigned int             degree;
+    physics::NumericalFlux   flux;
+    dg::TimeSteppingScheme   scheme;
+    double                   courant, end_time;
+    unsigned int             max_steps;
+    double                   output_interval;
+    bool                     write_fields;
+    unsigned int             statistics_interval;
+    bool                     quiet;
+    std::vector<std::string> reports;
+    unsigned int             study_levels;
+  };
+} // namespace regolith::drivers

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/point.h>
+
+#include <deal.II/distributed/tria_base.h>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace regolith::mesh
+{
+  /**
+   * An axis-aligned box [lower, upper] with per-direction subdivisions and
+   * global refinements. Boundary ids: 2d on the lower and 2d + 1 on the
+   * upper face of direction d (x-: 0, x+: 1, y-: 2, y+: 3, z-: 4, z+: 5).
+   */
+  template <int dim>
+  class BoxGeometry
+  {
+  public:
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    /// Reads subsection "Geometry" (the caller stands at the top level).
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+
+    /**
+     * A p4est triangulation in 2D/3D, a shared one in 1D (p4est has no 1D),
+     * with the given directions periodic.
+     */
+    std::unique_ptr<dealii::parallel::TriangulationBase<dim>>
+    create_triangulation(MPI_Comm                      comm,
+                         const std::array<bool, dim> &periodic) const;
+
+    dealii::Point<dim>        lower, upper;
+    std::vector<unsigned int> subdivisions;
+    unsigned int              global_refinements = 0;
+
+    /// Smallest cell size of the uniform mesh.
+    double
+    minimum_cell_size() const;
+  };
+} // namespace regolith::mesh

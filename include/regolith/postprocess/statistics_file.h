@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#pragma once
+
+#include <deal.II/base/mpi.h>
+
+#include <regolith/dg/dg_operator.h>
+
+#include <fstream>
+#include <string>
+
+namespace regolith::postprocess
+{
+  /**
+   * statistics.csv, one row every few steps: step,time,dt,mass,momentum_x,
+   * momentum_y,momentum_z,energy,min_density,max_density,min_pressure,
+   * max_pressure. Written by rank 0, flushed at every row so that a killed
+   * run keeps its history.
+   */
+  template <int dim>
+  class StatisticsFile
+  {
+  public:
+    StatisticsFile(const std::string &file_name, MPI_Comm comm);
+
+    void
+    write(unsigned int                      step,
+          double                            time,
+          double                            dt,
+          const dg::SolutionIntegrals<dim> &s);
+
+  private:
+    std::ofstream out;
+  };
+} // namespace regolith::postprocess

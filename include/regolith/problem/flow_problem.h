@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <regolith/dg/boundary_descriptor.h>
+#include <regolith/mesh/box_geometry.h>
+#include <regolith/problem/primitive_solution.h>
+
+#include <array>
+#include <memory>
+#include <string>
+
+namespace regolith::problem
+{
+  /**
+   * The flow problem read from "Initial conditions" and "Boundary
+   * conditions": the initial (and, for built-in cases, exact) solution, the
+   * periodic directions and the boundary descriptor.
+   */
+  template <int dim>
+  struct FlowProblem
+  {
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    void
+    parse_parameters(dealii::ParameterHandler                   &prm,
+                     std::shared_ptr<const eos::EquationOfState> eos,
+                     const mesh::BoxGeometry<dim>               &geometry);
+
+    /// "expressions", "isentropic vortex" or "Riemann problem".
+    std::string                                   type;
+    std::shared_ptr<const PrimitiveSolution<dim>> solution;
+    std::array<bool, dim>                         periodic;
+    dg::BoundaryDescriptor<dim>                   boundaries;
+
+    /// Human-readable table of the boundary conditions, for the log.
+    std::string
+    describe_boundaries() const;
+  };
+} // namespace regolith::problem

@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#include <deal.II/base/time_stepping.h>
+
+#include <regolith/base/exceptions.h>
+#include <regolith/dg/time_integrator.h>
+
+namespace regolith::dg
+{
+  std::string
+  time_stepping_scheme_names()
+  {
+    return "low storage RK33|low storage RK54|low storage RK74|SSP RK3";
+  }
+
+
+  TimeSteppingScheme
+  parse_time_stepping_scheme(const std::string &name)
+  {
+    if (name == "low storage RK33")
+      return TimeSteppingScheme::low_storage_rk33;
+    if (name == "low storage RK54")
+      return TimeSteppingScheme::low_storage_rk54;
+    if (name == "low storage RK74")
+      return TimeSteppingScheme::low_storage_rk74;
+    if (name == "SSP RK3")
+      return TimeSteppingScheme::ssp_rk3;
+    throw InputError("Parameter <Time stepping/Scheme>: unknown scheme '" +
+                     name + "'; accepted: " + time_stepping_scheme_names());
+  }
+
+
+  template <int dim>
+  TimeIntegrator<dim>::TimeIntegrator(const TimeSteppingScheme scheme)
+    : scheme(scheme)
+  {
+    using namespace dealii::TimeStepping;
+    if (scheme == TimeSteppingScheme::ssp_rk3)
+      return;
+    const runge_kutta_method method =
+      scheme == TimeSteppingScheme::low_storage_rk33 ?
+        LOW_STORAGE_RK_STAGE3_ORDER3 :
+        (scheme == TimeSteppingScheme::low_storage_rk54 ?
+           LOW_STORAGE_RK_STAGE5_ORDER4 :
+           LOW_STORAGE_RK_STAGE7_ORDER4);
+    LowStorageRungeKutta<VectorType> rk(method);
+    rk.get_coefficients(a, b, c);
+  }
+
+
+  template <int dim>
+  unsigned int
+  TimeIntegrator<dim>::n_stages() const
+  {
+    return scheme == TimeSteppingScheme::ssp_rk3 ? 3 : b.size();
+  }
+
+
+  template <int dim>
+  void
+  TimeIntegrator<dim>::reinit(const VectorType &solution)
+  {
+    stage_state.reinit(solution);
+    stage_rate.reinit(solution);
+  }
+
+
+  template <int dim>
+  void
+  TimeIntegrator<dim>::perform_time_step(const DGOperatorBase<dim> &op,
+                                         const double               time,
+                                         const double               dt,
+                                         VectorType &solution) const
+  {
+    if (scheme == TimeSteppingScheme::ssp_rk3)
+      {
+        // Shu & Osher (1988), eq. 2.18:
+        // w1 = w + dt L(w); w2 = 3/4 w + 1/4 (w1 + dt L(w1));
+        // w  = 1/3 w + 2/3 (w2 + dt L(w2)).
+        op.apply(time, solution, stage_rate);
+        stage_state = solution;
+        stage_state.add(dt, stage_rate);
+
+        op.apply(time + dt, stage_state, stage_rate);
+        stage_state.add(dt, stage_rate);
+        stage_state.sadd(0.25, 0.75, solution);
+
+        op.apply(time + 0.5 * dt, stage_state, stage_rate);
+        stage_state.add(dt, stage_rate);
+        solution.sadd(1. / 3., 2. / 3., stage_state);
+        return;
+      }
+
+    const unsigned int n = b.size();
+    op.apply(time, solution, stage_rate);
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        if (i > 0)
+          op.apply(time + c[i] * dt, stage_state, stage_rate);
+        if (i + 1 < n)
+          {
+            stage_state = solution;
+            stage_state.add(a[i] * dt, stage_rate);
+          }
+        solution.add(b[i] * dt, stage_rate);
+      }
+  }
+
+  template class TimeIntegrator<1>;
+  template class TimeIntegrator<2>;
+  template class TimeIntegrator<3>;
+} // namespace regolith::dg

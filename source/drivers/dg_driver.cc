@@ -1,0 +1,368 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#include <deal.II/base/timer.h>
+#include <deal.II/base/utilities.h>
+
+#include <deal.II/dofs/dof_handler.h>
+
+#include <deal.II/fe/fe_dgq.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping_q1.h>
+
+#include <regolith/base/exceptions.h>
+#include <regolith/drivers/dg_driver.h>
+#include <regolith/drivers/run_log.h>
+#include <regolith/drivers/run_reports.h>
+#include <regolith/postprocess/field_output.h>
+#include <regolith/postprocess/statistics_file.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace regolith::drivers
+{
+  template <int dim>
+  void
+  DGDriver<dim>::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using namespace dealii;
+    mesh::BoxGeometry<dim>::declare_parameters(prm);
+    problem::FlowProblem<dim>::declare_parameters(prm);
+
+    prm.enter_subsection("Discretization");
+    prm.declare_entry("Polynomial degree",
+                      "2",
+                      Patterns::Integer(0, REGOLITH_MAX_DEGREE),
+                      "Degree k of the FE_DGQ space, 0 to " +
+                        std::to_string(REGOLITH_MAX_DEGREE) +
+                        " (0 is the first-order finite-volume limit).");
+    prm.declare_entry("Numerical flux",
+                      "HLLC",
+                      Patterns::Selection(physics::numerical_flux_names()),
+                      "Flux on cell faces; both use the EOS's sound speed.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Time stepping");
+    prm.declare_entry("Scheme",
+                      "low storage RK54",
+                      Patterns::Selection(dg::time_stepping_scheme_names()),
+                      "Explicit Runge-Kutta scheme.");
+    prm.declare_entry("Courant number",
+                      "0.4",
+                      Patterns::Double(0.),
+                      "C in dt = C / ((2k + 1) max sum_d (|u_d| + c)/h_d), "
+                      "> 0; about 1 is the stability limit of SSP RK3.");
+    prm.declare_entry("End time",
+                      "1",
+                      Patterns::Double(0.),
+                      "Final time in s, > 0.");
+    prm.declare_entry("Maximum number of steps",
+                      "1000000000",
+                      Patterns::Integer(1),
+                      "The run stops after this many steps (>= 1).");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Output");
+    prm.declare_entry("Output directory",
+                      "output",
+                      Patterns::DirectoryName(),
+                      "Directory for all results; created if missing.");
+    prm.declare_entry("Output interval",
+                      "0",
+                      Patterns::Double(0.),
+                      "Time between field outputs and line probes in s; 0 "
+                      "writes only the initial and the final state.");
+    prm.declare_entry("Write fields",
+                      "true",
+                      Patterns::Bool(),
+                      "Write VTU/PVTU fields and solution.pvd.");
+    prm.declare_entry("Statistics interval",
+                      "10",
+                      Patterns::Integer(1),
+                      "Steps between rows of statistics.csv (>= 1).");
+    prm.declare_entry("Screen output",
+                      "normal",
+                      Patterns::Selection("normal|quiet"),
+                      "normal: set-up summary and progress lines; quiet: only "
+                      "the reports below (used by the tests).");
+    prm.declare_entry("Report",
+                      "",
+                      Patterns::MultipleSelection(
+                        "statistics|conservation|errors"),
+                      "Printed at the end, 6 significant digits: statistics "
+                      "(integrals and extrema at each field-output time), "
+                      "conservation (relative change of mass, momentum, "
+                      "energy), errors (norms against the exact solution).");
+    postprocess::LineProbe<dim>::declare_parameters(prm);
+    prm.leave_subsection();
+
+    prm.enter_subsection("Refinement study");
+    prm.declare_entry("Number of levels",
+                      "0",
+                      Patterns::Integer(0, 12),
+                      "If >= 2, run at this many successive global "
+                      "refinements and write a convergence table "
+                      "(convergence.csv); needs an exact solution. Also set by "
+                      "--refinement-study L.");
+    prm.leave_subsection();
+  }
+
+
+  template <int dim>
+  DGDriver<dim>::DGDriver(dealii::ParameterHandler                   &prm,
+                          std::shared_ptr<const eos::EquationOfState> eos,
+                          MPI_Comm                                    comm)
+    : comm(comm)
+    , eos(eos)
+  {
+    geometry.parse_parameters(prm);
+    problem.parse_parameters(prm, eos, geometry);
+
+    prm.enter_subsection("Discretization");
+    degree = prm.get_integer("Polynomial degree");
+    flux   = physics::parse_numerical_flux(prm.get("Numerical flux"));
+    prm.leave_subsection();
+
+    prm.enter_subsection("Time stepping");
+    scheme    = dg::parse_time_stepping_scheme(prm.get("Scheme"));
+    courant   = prm.get_double("Courant number");
+    end_time  = prm.get_double("End time");
+    max_steps = prm.get_integer("Maximum number of steps");
+    check_input(courant > 0., "Time stepping/Courant number", "must be > 0");
+    check_input(end_time > 0., "Time stepping/End time", "must be > 0");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Output");
+    output_interval     = prm.get_double("Output interval");
+    write_fields        = prm.get_bool("Write fields");
+    statistics_interval = prm.get_integer("Statistics interval");
+    quiet               = prm.get("Screen output") == "quiet";
+    reports = dealii::Utilities::split_string_list(prm.get("Report"), ',');
+    line_probe.parse_parameters(prm, "Output");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Refinement study");
+    study_levels = prm.get_integer("Number of levels");
+    prm.leave_subsection();
+
+    const bool wants_errors =
+      std::find(reports.begin(), reports.end(), "errors") != reports.end();
+    check_input(!wants_errors || problem.solution->is_exact(),
+                "Output/Report",
+                "'errors' needs an initial condition with an exact solution");
+  }
+
+
+  template <int dim>
+  RunResult
+  DGDriver<dim>::run(const std::string &directory,
+                     const unsigned int extra_refinements,
+                     const bool         write_files) const
+  {
+    using namespace dealii;
+    Timer      wall_timer;
+    RunLog     log(comm, quiet);
+    const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
+
+    // Mesh, DG space and operator.
+    mesh::BoxGeometry<dim> box = geometry;
+    box.global_refinements += extra_refinements;
+    const auto      tria = box.create_triangulation(comm, problem.periodic);
+    MappingQ1<dim>  mapping;
+    FESystem<dim>   fe(FE_DGQ<dim>(degree), dim + 2);
+    DoFHandler<dim> dof_handler(*tria);
+    dof_handler.distribute_dofs(fe);
+
+    dg::OperatorSettings<dim> settings;
+    settings.eos        = eos;
+    settings.flux       = flux;
+    settings.boundaries = problem.boundaries;
+    const auto op       = dg::create_dg_operator<dim>(degree, settings);
+    op->reinit(mapping, dof_handler);
+
+    dg::TimeIntegrator<dim> integrator(scheme);
+    dg::VectorType          solution, last_good;
+    op->initialize_vector(solution);
+    integrator.reinit(solution);
+
+    RunResult result;
+    result.n_cells     = tria->n_global_active_cells();
+    result.n_dofs      = dof_handler.n_dofs();
+    result.n_rk_stages = integrator.n_stages();
+
+    log.banner(dim, degree, result.n_cells, result.n_dofs,
+               Utilities::MPI::n_mpi_processes(comm), n_simd_lanes,
+               problem.describe_boundaries());
+
+    problem::ConservedStateFunction<dim> initial(problem.solution, eos, 0.);
+    op->project(initial, solution);
+
+    std::unique_ptr<postprocess::FieldOutput<dim>>    fields;
+    std::unique_ptr<postprocess::StatisticsFile<dim>> statistics;
+    if (write_files)
+      {
+        if (root)
+          std::filesystem::create_directories(directory);
+        MPI_Barrier(comm);
+        if (write_fields)
+          fields = std::make_unique<postprocess::FieldOutput<dim>>(directory, eos);
+        statistics = std::make_unique<postprocess::StatisticsFile<dim>>(
+          directory + "/statistics.csv", comm);
+      }
+
+    std::vector<std::string> statistics_lines;
+    unsigned int             n_outputs = 0;
+    auto write_outputs = [&](const dg::VectorType &w, const double t,
+                             const dg::SolutionIntegrals<dim> &s) {
+      if (fields)
+        fields->write(mapping, dof_handler, w, t);
+      if (write_files && line_probe.enabled())
+        {
+          std::ostringstream name;
+          name << directory << "/line_probe_" << std::setw(4)
+               << std::setfill('0') << n_outputs << ".csv";
+          line_probe.write(mapping, dof_handler, w, *eos, name.str());
+        }
+      statistics_lines.push_back(format_statistics(t, s));
+      ++n_outputs;
+    };
+
+    const dg::SolutionIntegrals<dim> initial_integrals =
+      op->compute_integrals(solution);
+    write_outputs(solution, 0., initial_integrals);
+    if (statistics)
+      statistics->write(0, 0., 0., initial_integrals);
+
+    // Time loop.
+    double       time = 0., dt = 0.;
+    unsigned int step        = 0;
+    double       next_output = output_interval > 0. ? output_interval : end_time;
+    Timer        stepping_timer;
+    stepping_timer.stop();
+    while (time < end_time * (1. - 1e-12) && step < max_steps)
+      {
+        dg::AdmissibilityReport<dim> admissible;
+        dt = op->compute_time_step(solution, courant, admissible);
+        if (Utilities::MPI::min(admissible.admissible ? 1 : 0, comm) == 0 ||
+            dt <= 0.)
+          {
+            // Stop after writing the last good state.
+            if (fields && step > 0)
+              fields->write(mapping, dof_handler, last_good, time - dt);
+            throw UnphysicalStateError(
+              describe_inadmissible_state(admissible, comm, step, time));
+          }
+        dt = std::min({dt, end_time - time, next_output - time});
+        last_good = solution;
+
+        stepping_timer.start();
+        integrator.perform_time_step(*op, time, dt, solution);
+        stepping_timer.stop();
+        time += dt;
+        ++step;
+
+        const bool output_now = time >= next_output * (1. - 1e-12);
+        if (statistics && (step % statistics_interval == 0 || output_now))
+          statistics->write(step, time, dt, op->compute_integrals(solution));
+        if (output_now)
+          {
+            write_outputs(solution, time, op->compute_integrals(solution));
+            next_output =
+              output_interval > 0. ?
+                std::min(end_time, next_output + output_interval) :
+                end_time;
+          }
+        log.progress(step, time, dt, end_time, wall_timer.wall_time(),
+                     result.n_dofs * result.n_rk_stages * double(step) /
+                       std::max(stepping_timer.wall_time(), 1e-30));
+      }
+    if (time < end_time * (1. - 1e-12))
+      {
+        write_outputs(solution, time, op->compute_integrals(solution));
+        log.message("Stopped at the maximum number of steps (" +
+                    std::to_string(max_steps) + ").");
+      }
+
+    const dg::SolutionIntegrals<dim> final_integrals =
+      op->compute_integrals(solution);
+    result.n_steps            = step;
+    result.final_time         = time;
+    result.time_stepping_time = stepping_timer.wall_time();
+    result.throughput = result.n_dofs * double(result.n_rk_stages) * step /
+                        std::max(result.time_stepping_time, 1e-30);
+    result.mass_change =
+      relative_change(initial_integrals.mass, final_integrals.mass);
+    result.energy_change =
+      relative_change(initial_integrals.energy, final_integrals.energy);
+    result.momentum_change =
+      momentum_change(initial_integrals, final_integrals);
+    if (problem.solution->is_exact())
+      result.errors = postprocess::compute_error_norms(
+        mapping, dof_handler, solution, *problem.solution, *eos, time);
+    result.wall_time = wall_timer.wall_time();
+
+    if (write_files && root)
+      write_summary(directory + "/summary.json", result);
+    log.finish(result.n_steps, result.wall_time, result.throughput);
+    if (!quiet)
+      log.message("Results in " + directory + "/");
+    if (std::find(reports.begin(), reports.end(), "statistics") != reports.end())
+      for (const auto &line : statistics_lines)
+        log.report(line);
+    return result;
+  }
+
+
+  template <int dim>
+  void
+  DGDriver<dim>::print_report(const RunResult &result) const
+  {
+    RunLog log(comm, quiet);
+    auto   wants = [&](const std::string &name) {
+      return std::find(reports.begin(), reports.end(), name) != reports.end();
+    };
+    if (wants("conservation"))
+      for (const auto &line : format_conservation(result, dim))
+        log.report(line);
+    if (wants("errors") && result.errors)
+      for (const auto &line : format_errors(*result.errors))
+        log.report(line);
+  }
+
+
+  template <int dim>
+  void
+  DGDriver<dim>::execute(const std::string &directory,
+                         const unsigned int command_line_levels) const
+  {
+    const unsigned int levels =
+      command_line_levels > 0 ? command_line_levels : study_levels;
+    if (levels < 2)
+      {
+        print_report(run(directory, 0, true));
+        return;
+      }
+
+    check_input(problem.solution->is_exact(),
+                "Refinement study/Number of levels",
+                "a refinement study needs an initial condition with an exact "
+                "solution (isentropic vortex, or a Riemann problem in an "
+                "ideal or stiffened gas)");
+    std::vector<RunResult> results;
+    for (unsigned int level = 0; level < levels; ++level)
+      {
+        results.push_back(run(directory + "/level_" + std::to_string(level),
+                              level,
+                              true));
+        print_report(results.back());
+      }
+    write_convergence_table(results, directory, comm, quiet, dim);
+  }
+
+  template class DGDriver<1>;
+  template class DGDriver<2>;
+  template class DGDriver<3>;
+} // namespace regolith::drivers

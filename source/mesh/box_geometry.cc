@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#include <deal.II/base/utilities.h>
+
+#include <deal.II/distributed/shared_tria.h>
+#include <deal.II/distributed/tria.h>
+
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <regolith/base/exceptions.h>
+#include <regolith/base/parameter_tools.h>
+#include <regolith/mesh/box_geometry.h>
+
+namespace regolith::mesh
+{
+  template <int dim>
+  void
+  BoxGeometry<dim>::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using namespace dealii;
+    prm.enter_subsection("Geometry");
+    prm.declare_entry("Type",
+                      "box",
+                      Patterns::Selection("box"),
+                      "Shape of the domain.");
+    prm.declare_entry("Global refinements",
+                      "0",
+                      Patterns::Integer(0, 20),
+                      "Number of uniform refinements of the coarse mesh, "
+                      "0 to 20.");
+    prm.enter_subsection("Box");
+    prm.declare_entry("Lower corner",
+                      "0",
+                      Patterns::List(Patterns::Double(), 1, 3),
+                      "Lower corner in m: one value per direction, or one "
+                      "value for all directions.");
+    prm.declare_entry("Upper corner",
+                      "1",
+                      Patterns::List(Patterns::Double(), 1, 3),
+                      "Upper corner in m, each coordinate above the lower "
+                      "corner's: one value per direction, or one for all.");
+    prm.declare_entry("Subdivisions",
+                      "1",
+                      Patterns::List(Patterns::Integer(1), 1, 3),
+                      "Coarse cells per direction (>= 1): one value per "
+                      "direction, or one for all.");
+    prm.leave_subsection();
+    prm.leave_subsection();
+  }
+
+
+  template <int dim>
+  void
+  BoxGeometry<dim>::parse_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Geometry");
+    global_refinements = prm.get_integer("Global refinements");
+    prm.enter_subsection("Box");
+    const auto lo =
+      parse_per_direction<dim>(prm.get("Lower corner"),
+                               "Geometry/Box/Lower corner");
+    const auto hi =
+      parse_per_direction<dim>(prm.get("Upper corner"),
+                               "Geometry/Box/Upper corner");
+    const auto n =
+      parse_per_direction<dim>(prm.get("Subdivisions"),
+                               "Geometry/Box/Subdivisions");
+    prm.leave_subsection();
+    prm.leave_subsection();
+
+    subdivisions.resize(dim);
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        lower[d] = lo[d];
+        upper[d] = hi[d];
+        check_input(upper[d] > lower[d],
+                    "Geometry/Box/Upper corner",
+                    "each coordinate must exceed the lower corner's");
+        subdivisions[d] = static_cast<unsigned int>(n[d]);
+      }
+  }
+
+
+  template <int dim>
+  double
+  BoxGeometry<dim>::minimum_cell_size() const
+  {
+    double h = std::numeric_limits<double>::max();
+    for (unsigned int d = 0; d < dim; ++d)
+      h = std::min(h, (upper[d] - lower[d]) / subdivisions[d]);
+    return h / (1 << global_refinements);
+  }
+
+
+  template <int dim>
+  std::unique_ptr<dealii::parallel::TriangulationBase<dim>>
+  BoxGeometry<dim>::create_triangulation(
+    MPI_Comm                     comm,
+    const std::array<bool, dim> &periodic) const
+  {
+    using namespace dealii;
+    std::unique_ptr<parallel::TriangulationBase<dim>> tria;
+    if constexpr (dim == 1)
+      tria = std::make_unique<parallel::shared::Triangulation<dim>>(
+        comm,
+        Triangulation<dim>::none,
+        false,
+        parallel::shared::Triangulation<dim>::partition_zorder);
+    else
+      tria = std::make_unique<parallel::distributed::Triangulation<dim>>(comm);
+
+    GridGenerator::subdivided_hyper_rectangle(
+      *tria, subdivisions, lower, upper, true);
+
+    std::vector<GridTools::PeriodicFacePair<
+      typename Triangulation<dim>::cell_iterator>>
+      pairs;
+    for (unsigned int d = 0; d < dim; ++d)
+      if (periodic[d])
+        GridTools::collect_periodic_faces(
+          static_cast<Triangulation<dim> &>(*tria), 2 * d, 2 * d + 1, d, pairs);
+    if (!pairs.empty())
+      tria->add_periodicity(pairs);
+
+    tria->refine_global(global_refinements);
+    return tria;
+  }
+
+  template class BoxGeometry<1>;
+  template class BoxGeometry<2>;
+  template class BoxGeometry<3>;
+} // namespace regolith::mesh

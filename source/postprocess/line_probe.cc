@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#include <deal.II/numerics/vector_tools_evaluate.h>
+
+#include <regolith/base/exceptions.h>
+#include <regolith/base/parameter_tools.h>
+#include <regolith/postprocess/line_probe.h>
+
+#include <fstream>
+#include <iomanip>
+
+namespace regolith::postprocess
+{
+  template <int dim>
+  void
+  LineProbe<dim>::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using namespace dealii;
+    prm.enter_subsection("Line probe");
+    prm.declare_entry("Number of points",
+                      "0",
+                      Patterns::Integer(0, 1000000),
+                      "Points on the segment, 0 (off) or >= 2; written at "
+                      "every field-output time.");
+    prm.declare_entry("Start point",
+                      "0",
+                      Patterns::List(Patterns::Double(), 1, 3),
+                      "First point of the segment (m): one value per "
+                      "direction or one for all.");
+    prm.declare_entry("End point",
+                      "1",
+                      Patterns::List(Patterns::Double(), 1, 3),
+                      "Last point of the segment (m).");
+    prm.leave_subsection();
+  }
+
+
+  template <int dim>
+  void
+  LineProbe<dim>::parse_parameters(dealii::ParameterHandler &prm,
+                                   const std::string        &path)
+  {
+    prm.enter_subsection("Line probe");
+    const unsigned int n = prm.get_integer("Number of points");
+    const auto a = parse_per_direction<dim>(prm.get("Start point"),
+                                            path + "/Line probe/Start point");
+    const auto b =
+      parse_per_direction<dim>(prm.get("End point"), path + "/Line probe/End point");
+    prm.leave_subsection();
+    check_input(n != 1,
+                path + "/Line probe/Number of points",
+                "must be 0 (off) or at least 2");
+    points.clear();
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        dealii::Point<dim> x;
+        for (unsigned int d = 0; d < dim; ++d)
+          x[d] = a[d] + (b[d] - a[d]) * i / (n - 1.);
+        points.push_back(x);
+      }
+  }
+
+
+  template <int dim>
+  void
+  LineProbe<dim>::write(const dealii::Mapping<dim>    &mapping,
+                        const dealii::DoFHandler<dim> &dof_handler,
+                        const dg::VectorType          &solution,
+                        const eos::EquationOfState    &eos,
+                        const std::string             &file_name) const
+  {
+    using namespace dealii;
+    solution.update_ghost_values();
+    Utilities::MPI::RemotePointEvaluation<dim> cache(1e-8);
+    const auto values = VectorTools::point_values<dim + 2>(
+      mapping, dof_handler, solution, points, cache);
+    AssertThrow(cache.all_points_found(),
+                ExcMessage("Output/Line probe: some points lie outside the "
+                           "domain"));
+
+    if (Utilities::MPI::this_mpi_process(dof_handler.get_communicator()) != 0)
+      return;
+    std::ofstream out(file_name);
+    out << "x,y,z,density,velocity_x,velocity_y,velocity_z,pressure\n";
+    out << std::setprecision(10);
+    for (unsigned int i = 0; i < points.size(); ++i)
+      {
+        const auto  &w   = values[i];
+        const double rho = w[0];
+        double       u[3] = {0., 0., 0.}, m2 = 0.;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            u[d] = w[1 + d] / rho;
+            m2 += w[1 + d] * w[1 + d];
+          }
+        const double e = (w[dim + 1] - 0.5 * m2 / rho) / rho;
+        double       x[3] = {0., 0., 0.};
+        for (unsigned int d = 0; d < dim; ++d)
+          x[d] = points[i][d];
+        out << x[0] << ',' << x[1] << ',' << x[2] << ',' << rho << ',' << u[0]
+            << ',' << u[1] << ',' << u[2] << ',' << eos.pressure(rho, e)
+            << '\n';
+      }
+  }
+
+  template class LineProbe<1>;
+  template class LineProbe<2>;
+  template class LineProbe<3>;
+} // namespace regolith::postprocess
