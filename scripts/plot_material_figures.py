@@ -138,7 +138,10 @@ def main():
                         help="only plot existing CSV files")
     args = parser.parse_args()
     if not args.skip_run:
-        run_cases(args.regolith, args.work_dir)
+        exe = args.regolith
+        if os.sep in exe:
+            exe = os.path.abspath(exe)
+        run_cases(exe, os.path.abspath(args.work_dir))
     data_dir = os.path.join(args.work_dir, "output", "material_point")
     fig_dir = os.path.join(REPO, "doc", "figures")
     os.makedirs(fig_dir, exist_ok=True)
