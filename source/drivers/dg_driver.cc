@@ -17,6 +17,7 @@
 #include <regolith/postprocess/statistics_file.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -107,6 +108,26 @@ namespace regolith::drivers
                       "refinements and write a convergence table "
                       "(convergence.csv); needs an exact solution. Also set by "
                       "--refinement-study L.");
+    prm.declare_entry("Checked norm",
+                      "L2",
+                      Patterns::Selection("L1|L2|Linf"),
+                      "Norm of the density error that the checks below use.");
+    prm.declare_entry("Minimum order",
+                      "0",
+                      Patterns::Double(0.),
+                      "If > 0, the study fails (exit status 4) unless the "
+                      "density EOC between the two finest levels is at least "
+                      "this.");
+    prm.declare_entry("Maximum order",
+                      "0",
+                      Patterns::Double(0.),
+                      "If > 0, the study fails unless that EOC is at most "
+                      "this (a discontinuous solution converges at ~1).");
+    prm.declare_entry("Error bound",
+                      "0",
+                      Patterns::Double(0.),
+                      "If > 0, the study fails unless the density error on "
+                      "the finest level is at most this.");
     prm.leave_subsection();
   }
 
@@ -145,7 +166,12 @@ namespace regolith::drivers
     prm.leave_subsection();
 
     prm.enter_subsection("Refinement study");
-    study_levels = prm.get_integer("Number of levels");
+    study_levels  = prm.get_integer("Number of levels");
+    checked_norm  = prm.get("Checked norm") == "L1" ? 0 :
+                    (prm.get("Checked norm") == "L2" ? 1 : 2);
+    minimum_order = prm.get_double("Minimum order");
+    maximum_order = prm.get_double("Maximum order");
+    error_bound   = prm.get_double("Error bound");
     prm.leave_subsection();
 
     const bool wants_errors =
@@ -360,6 +386,46 @@ namespace regolith::drivers
         print_report(results.back());
       }
     write_convergence_table(results, directory, comm, quiet, dim);
+
+    // The checks a user (or a test) asked for.
+    const char  *norm   = checked_norm == 0 ? "L1" : (checked_norm == 1 ? "L2" : "Linf");
+    const double e_fine = results.back().errors->values[0][checked_norm];
+    const double e_prev = results[results.size() - 2].errors->values[0][checked_norm];
+    const double eoc =
+      std::log(e_prev / e_fine) /
+      std::log(std::pow(double(results.back().n_dofs) /
+                          results[results.size() - 2].n_dofs,
+                        1. / dim));
+    bool       passed = true;
+    RunLog     log(comm, false);
+    char       line[256];
+    if (minimum_order > 0. || maximum_order > 0.)
+      {
+        const bool ok = eoc >= minimum_order &&
+                        (maximum_order <= 0. || eoc <= maximum_order);
+        std::snprintf(line, sizeof(line),
+                      "check: density %s EOC on the finest level %.2f in "
+                      "[%.2f, %s]: %s",
+                      norm, eoc, minimum_order,
+                      maximum_order > 0. ?
+                        (std::to_string(maximum_order).substr(0, 4)).c_str() :
+                        "inf",
+                      ok ? "yes" : "no");
+        log.report(line);
+        passed = passed && ok;
+      }
+    if (error_bound > 0.)
+      {
+        const bool ok = e_fine <= error_bound;
+        std::snprintf(line, sizeof(line),
+                      "check: density %s error on the finest level %.5e <= "
+                      "%.5e: %s",
+                      norm, e_fine, error_bound, ok ? "yes" : "no");
+        log.report(line);
+        passed = passed && ok;
+      }
+    if (!passed)
+      throw CheckFailed("refinement study: a check failed (see above)");
   }
 
   template class DGDriver<1>;

@@ -84,6 +84,19 @@ namespace regolith::drivers
     if (reporter != dealii::numbers::invalid_unsigned_int)
       MPI_Bcast(data, 5, MPI_DOUBLE, reporter, comm);
     char text[512];
+    if (step == 0)
+      {
+        std::snprintf(text,
+                      sizeof(text),
+                      "The initial state is inadmissible: density = %.6g "
+                      "kg/m^3, specific internal energy = %.6g J/kg at x = "
+                      "(%.6g, %.6g, %.6g), a quadrature point of the "
+                      "projected initial data. A high polynomial degree on a "
+                      "coarse mesh overshoots at discontinuities: refine the "
+                      "mesh, lower the degree or smooth the data.",
+                      data[0], data[1], data[2], data[3], data[4]);
+        return text;
+      }
     std::snprintf(text,
                   sizeof(text),
                   "Unphysical state after step %u at t = %.9g: density = "

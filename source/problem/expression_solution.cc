@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // SPDX-FileCopyrightText: 2026 the regolith authors
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/numbers.h>
 #include <deal.II/base/utilities.h>
 
 #include <regolith/base/exceptions.h>
@@ -7,6 +9,7 @@
 
 #include <cmath>
 #include <map>
+#include <sstream>
 
 namespace regolith::problem
 {
@@ -59,7 +62,7 @@ namespace regolith::problem
     prm.declare_entry("Constants",
                       "",
                       Anything(),
-                      "Constants usable in the expressions, as "
+                      "Constants usable in the expressions (pi is predefined), as "
                       "'name=value, name=value'.");
     prm.declare_entry("Density",
                       default_density,
@@ -84,8 +87,8 @@ namespace regolith::problem
                                               const std::string        &path,
                                               const dealii::Point<dim> &probe)
   {
-    const auto constants =
-      parse_constants(prm.get("Constants"), path + "/Constants");
+    auto constants = parse_constants(prm.get("Constants"), path + "/Constants");
+    constants.emplace("pi", dealii::numbers::PI);
     const std::string variables = variable_names(dim);
 
     auto make = [&](const std::string &name, const unsigned int n_components) {
@@ -114,12 +117,16 @@ namespace regolith::problem
         {
           throw;
         }
-      catch (const std::exception &error)
+      catch (const dealii::ExceptionBase &error)
         {
+          // Keep muparser's own words, not deal.II's stack trace.
+          std::ostringstream info;
+          error.print_info(info);
           throw InputError("Parameter <" + path + "/" + name +
                            ">: cannot parse '" + prm.get(name) +
                            "' as expression(s) of " + variables +
-                           " and the constants: " + error.what());
+                           ", pi and the Constants: " +
+                           dealii::Utilities::trim(info.str()));
         }
       return parser;
     };

@@ -32,6 +32,15 @@ namespace regolith
     {}
   };
 
+  /// A verification check the user asked for (e.g. an expected EOC) failed.
+  class CheckFailed : public std::runtime_error
+  {
+  public:
+    explicit CheckFailed(const std::string &message)
+      : std::runtime_error(message)
+    {}
+  };
+
   /**
    * Throws InputError naming the parameter @p entry (e.g.
    * "Equation of state/Ideal gas/Gamma") unless @p condition holds.

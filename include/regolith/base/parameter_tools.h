@@ -24,8 +24,10 @@ namespace regolith
       dealii::Utilities::split_string_list(text, ','));
     check_input(values.size() == 1 || values.size() == dim,
                 entry,
-                "give one value, or " + std::to_string(dim) +
-                  " values (one per direction); got '" + text + "'");
+                (dim == 1 ? std::string("give one value") :
+                            "give one value, or " + std::to_string(dim) +
+                              " values (one per direction)") +
+                  "; got '" + text + "'");
     std::array<double, dim> result;
     for (unsigned int d = 0; d < dim; ++d)
       result[d] = values.size() == 1 ? values[0] : values[d];

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages regolith needs (run as root). Does nothing
+# if they are all present.
+set -euo pipefail
+packages="libdeal.ii-dev cmake g++ make numdiff openmpi-bin python3-numpy python3-matplotlib"
+missing=""
+for p in $packages; do
+  dpkg -s "$p" > /dev/null 2>&1 || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  echo "Installing:$missing"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends $missing
+fi

@@ -1,0 +1,284 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+//
+// The command line of regolith: reads the parameter file, applies the
+// --set overrides, validates everything, then dispatches on Driver and
+// Dimension. Errors in the input are reported with the file, the entry and
+// what is accepted, and give a non-zero exit status.
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
+
+#include <regolith/base/application.h>
+#include <regolith/base/exceptions.h>
+#include <regolith/drivers/dg_driver.h>
+#include <regolith/drivers/material_point.h>
+#include <regolith/eos/library.h>
+#include <regolith/material/material.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+  using namespace regolith;
+
+  const char *usage =
+    "Usage: regolith FILE.prm [options]\n"
+    "  --set \"Section/Subsection/Name=value\"  override one parameter "
+    "(repeatable)\n"
+    "  --refinement-study L                  run L successive global "
+    "refinements\n"
+    "                                        and print a convergence table\n"
+    "  --print-parameters                    print every parameter with its\n"
+    "                                        default, documentation and "
+    "range\n"
+    "  --help                                this text\n"
+    "Run under MPI with: mpirun -np N regolith FILE.prm\n";
+
+  void
+  declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using namespace dealii;
+    prm.declare_entry("Dimension",
+                      "2",
+                      Patterns::Integer(1, 3),
+                      "Space dimension, 1 to 3.");
+    prm.declare_entry("Driver",
+                      "dg",
+                      Patterns::Selection("dg|material point"),
+                      "dg: the discontinuous Galerkin solver; material point: "
+                      "the constitutive-model driver (subsection Material "
+                      "point).");
+    prm.enter_subsection("Material");
+    prm.enter_subsection("Equation of state");
+    eos::declare_parameters(prm);
+    prm.leave_subsection();
+    material::declare_parameters(prm);
+    prm.leave_subsection();
+    drivers::declare_material_point_parameters(prm);
+    // The DG driver's parameters do not depend on the dimension.
+    drivers::DGDriver<2>::declare_parameters(prm);
+  }
+
+  /// The additional-information part of a deal.II exception.
+  std::string
+  message_of(const dealii::ExceptionBase &error)
+  {
+    std::ostringstream text;
+    error.print_info(text);
+    std::string s = text.str();
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
+      s.pop_back();
+    const auto start = s.find_first_not_of(" \n");
+    return start == std::string::npos ? s : s.substr(start);
+  }
+
+  /**
+   * deal.II names the line of a parse error but not the subsection: find it
+   * by following "subsection" and "end" up to that line.
+   */
+  std::string
+  subsection_at_error(const std::string &file_name, const std::string &message)
+  {
+    const auto start = message.find("Line <");
+    if (start == std::string::npos)
+      return "";
+    const unsigned int line_number =
+      std::atoi(message.c_str() + start + std::strlen("Line <"));
+    std::ifstream            file(file_name);
+    std::vector<std::string> path;
+    std::string              line;
+    for (unsigned int n = 1; n < line_number && std::getline(file, line); ++n)
+      {
+        line = dealii::Utilities::trim(line.substr(0, line.find('#')));
+        if (line.rfind("subsection ", 0) == 0)
+          path.push_back(dealii::Utilities::trim(line.substr(11)));
+        else if (line == "end" && !path.empty())
+          path.pop_back();
+      }
+    std::string where;
+    for (const auto &name : path)
+      where += (where.empty() ? "" : "/") + name;
+    return where.empty() ? " (at the top level)" : " (in subsection " + where + ")";
+  }
+
+  /// Applies "Section/Sub/Name=value".
+  void
+  apply_override(dealii::ParameterHandler &prm, const std::string &assignment)
+  {
+    const auto equal = assignment.find('=');
+    check_input(equal != std::string::npos,
+                "--set " + assignment,
+                "expected \"Section/Name=value\"");
+    const std::string path  = dealii::Utilities::trim(assignment.substr(0, equal));
+    const std::string value = dealii::Utilities::trim(assignment.substr(equal + 1));
+    const auto parts = dealii::Utilities::split_string_list(path, '/');
+    for (unsigned int i = 0; i + 1 < parts.size(); ++i)
+      prm.enter_subsection(parts[i]);
+    try
+      {
+        prm.set(parts.back(), value);
+      }
+    catch (const dealii::ExceptionBase &error)
+      {
+        throw InputError("--set " + assignment + ": " + message_of(error));
+      }
+    for (unsigned int i = 0; i + 1 < parts.size(); ++i)
+      prm.leave_subsection();
+  }
+
+  template <int dim>
+  void
+  run_dg(dealii::ParameterHandler                   &prm,
+         std::shared_ptr<const eos::EquationOfState> eos,
+         const std::string                          &directory,
+         const unsigned int                          study_levels)
+  {
+    const drivers::DGDriver<dim> driver(prm, eos, MPI_COMM_WORLD);
+    driver.execute(directory, study_levels);
+  }
+} // namespace
+
+
+int
+regolith::run_application(const std::vector<std::string> &arguments)
+{
+  const bool root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+  std::string file_name = "<command line>";
+
+  try
+    {
+      std::vector<std::string> overrides;
+      std::string              prm_file;
+      unsigned int             study_levels     = 0;
+      bool                     print_parameters = false;
+      const unsigned int argc = arguments.size();
+      for (unsigned int i = 0; i < argc; ++i)
+        {
+          const std::string arg = arguments[i];
+          if (arg == "--help" || arg == "-h")
+            {
+              if (root)
+                std::cout << usage;
+              return 0;
+            }
+          else if (arg == "--print-parameters")
+            print_parameters = true;
+          else if (arg == "--set" && i + 1 < argc)
+            overrides.push_back(arguments[++i]);
+          else if (arg == "--refinement-study" && i + 1 < argc)
+            {
+              const std::string levels = arguments[++i];
+              check_input(levels.find_first_not_of("0123456789") ==
+                              std::string::npos &&
+                            std::stoi(levels) >= 2 && std::stoi(levels) <= 12,
+                          "--refinement-study",
+                          "expected a number of levels from 2 to 12, got '" +
+                            levels + "'");
+              study_levels = std::stoi(levels);
+            }
+          else if (!arg.empty() && arg[0] == '-')
+            throw InputError("unknown option '" + arg + "'\n" + usage);
+          else
+            {
+              if (!prm_file.empty())
+                throw InputError("give one parameter file, got '" + prm_file +
+                                 "' and '" + arg + "'");
+              prm_file = arg;
+            }
+        }
+
+      dealii::ParameterHandler prm;
+      declare_parameters(prm);
+      if (print_parameters)
+        {
+          if (root)
+            prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
+          return 0;
+        }
+      if (prm_file.empty())
+        throw InputError(std::string("no parameter file given\n") + usage);
+
+      file_name = prm_file;
+      if (!std::filesystem::is_regular_file(prm_file))
+        throw InputError("cannot open parameter file '" + prm_file + "'");
+      try
+        {
+          prm.parse_input(prm_file, "", false, false);
+        }
+      catch (const dealii::ExceptionBase &error)
+        {
+          throw InputError(message_of(error) +
+                           subsection_at_error(prm_file, message_of(error)));
+        }
+      for (const auto &assignment : overrides)
+        apply_override(prm, assignment);
+
+      prm.enter_subsection("Output");
+      const std::string directory = prm.get("Output directory");
+      prm.leave_subsection();
+
+      if (prm.get("Driver") == "material point")
+        {
+          drivers::run_material_point(prm, directory);
+          return 0;
+        }
+
+      prm.enter_subsection("Material");
+      prm.enter_subsection("Equation of state");
+      std::shared_ptr<const eos::EquationOfState> eos =
+        eos::create(prm, "Material/Equation of state");
+      prm.leave_subsection();
+      prm.leave_subsection();
+
+      const int dim = prm.get_integer("Dimension");
+      if (dim == 1)
+        run_dg<1>(prm, eos, directory, study_levels);
+      else if (dim == 2)
+        run_dg<2>(prm, eos, directory, study_levels);
+      else
+        run_dg<3>(prm, eos, directory, study_levels);
+
+      if (root)
+        prm.print_parameters(directory + "/parameters_used.prm",
+                             dealii::ParameterHandler::ShortPRM);
+    }
+  catch (const InputError &error)
+    {
+      if (root)
+        std::cerr << "regolith: error in " << file_name << ": " << error.what()
+                  << std::endl;
+      return 1;
+    }
+  catch (const UnphysicalStateError &error)
+    {
+      if (root)
+        std::cerr << "regolith: run stopped: " << error.what() << std::endl;
+      return 2;
+    }
+  catch (const CheckFailed &error)
+    {
+      if (root)
+        std::cerr << "regolith: " << error.what() << std::endl;
+      return 4;
+    }
+  catch (const dealii::ExceptionBase &error)
+    {
+      std::cerr << "regolith: error: " << message_of(error) << std::endl;
+      return 3;
+    }
+  catch (const std::exception &error)
+    {
+      std::cerr << "regolith: error: " << error.what() << std::endl;
+      return 3;
+    }
+  return 0;
+}
