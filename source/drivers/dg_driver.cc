@@ -108,16 +108,19 @@ namespace regolith::drivers
                       "refinements and write a convergence table "
                       "(convergence.csv); needs an exact solution. Also set by "
                       "--refinement-study L.");
+    prm.declare_entry("Checked variable",
+                      "density",
+                      Patterns::Selection("density|velocity|pressure"),
+                      "Variable whose error the checks below use.");
     prm.declare_entry("Checked norm",
                       "L2",
                       Patterns::Selection("L1|L2|Linf"),
-                      "Norm of the density error that the checks below use.");
+                      "Norm of the error that the checks below use.");
     prm.declare_entry("Minimum order",
                       "0",
                       Patterns::Double(0.),
                       "If > 0, the study fails (exit status 4) unless the "
-                      "density EOC between the two finest levels is at least "
-                      "this.");
+                      "EOC between the two finest levels is at least this.");
     prm.declare_entry("Maximum order",
                       "0",
                       Patterns::Double(0.),
@@ -126,8 +129,8 @@ namespace regolith::drivers
     prm.declare_entry("Error bound",
                       "0",
                       Patterns::Double(0.),
-                      "If > 0, the study fails unless the density error on "
-                      "the finest level is at most this.");
+                      "If > 0, the study fails unless the error on the "
+                      "finest level is at most this.");
     prm.leave_subsection();
   }
 
@@ -167,6 +170,8 @@ namespace regolith::drivers
 
     prm.enter_subsection("Refinement study");
     study_levels  = prm.get_integer("Number of levels");
+    checked_variable = prm.get("Checked variable") == "density" ? 0 :
+                       (prm.get("Checked variable") == "velocity" ? 1 : 2);
     checked_norm  = prm.get("Checked norm") == "L1" ? 0 :
                     (prm.get("Checked norm") == "L2" ? 1 : 2);
     minimum_order = prm.get_double("Minimum order");
@@ -389,8 +394,10 @@ namespace regolith::drivers
 
     // The checks a user (or a test) asked for.
     const char  *norm   = checked_norm == 0 ? "L1" : (checked_norm == 1 ? "L2" : "Linf");
-    const double e_fine = results.back().errors->values[0][checked_norm];
-    const double e_prev = results[results.size() - 2].errors->values[0][checked_norm];
+    const unsigned int v = checked_variable;
+    const char *variable = postprocess::ErrorNorms::names[v];
+    const double e_fine = results.back().errors->values[v][checked_norm];
+    const double e_prev = results[results.size() - 2].errors->values[v][checked_norm];
     const double eoc =
       std::log(e_prev / e_fine) /
       std::log(std::pow(double(results.back().n_dofs) /
@@ -404,9 +411,9 @@ namespace regolith::drivers
         const bool ok = eoc >= minimum_order &&
                         (maximum_order <= 0. || eoc <= maximum_order);
         std::snprintf(line, sizeof(line),
-                      "check: density %s EOC on the finest level %.2f in "
+                      "check: %s %s EOC on the finest level %.2f in "
                       "[%.2f, %s]: %s",
-                      norm, eoc, minimum_order,
+                      variable, norm, eoc, minimum_order,
                       maximum_order > 0. ?
                         (std::to_string(maximum_order).substr(0, 4)).c_str() :
                         "inf",
@@ -418,9 +425,9 @@ namespace regolith::drivers
       {
         const bool ok = e_fine <= error_bound;
         std::snprintf(line, sizeof(line),
-                      "check: density %s error on the finest level %.5e <= "
+                      "check: %s %s error on the finest level %.5e <= "
                       "%.5e: %s",
-                      norm, e_fine, error_bound, ok ? "yes" : "no");
+                      variable, norm, e_fine, error_bound, ok ? "yes" : "no");
         log.report(line);
         passed = passed && ok;
       }

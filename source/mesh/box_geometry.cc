@@ -46,6 +46,18 @@ namespace regolith::mesh
                       "Coarse cells per direction (>= 1): one value per "
                       "direction, or one for all.");
     prm.leave_subsection();
+    prm.declare_entry("Local refinements",
+                      "0",
+                      Patterns::Integer(0, 10),
+                      "Extra refinements, after the global ones, of the cells "
+                      "whose centre lies in the Local refinement box; gives a "
+                      "mesh with hanging faces (0 to 10).");
+    prm.declare_entry("Local refinement box",
+                      "0, 0, 0; 0, 0, 0",
+                      Patterns::Anything(),
+                      "Lower and upper corner (m) of the region refined by "
+                      "Local refinements, as 'x0, y0, z0; x1, y1, z1' (as many "
+                      "coordinates as the dimension).");
     prm.leave_subsection();
   }
 
@@ -56,6 +68,23 @@ namespace regolith::mesh
   {
     prm.enter_subsection("Geometry");
     global_refinements = prm.get_integer("Global refinements");
+    local_refinements  = prm.get_integer("Local refinements");
+    {
+      const auto corners = dealii::Utilities::split_string_list(
+        prm.get("Local refinement box"), ';');
+      check_input(corners.size() == 2,
+                  "Geometry/Local refinement box",
+                  "expected 'lower corner; upper corner'");
+      const auto a = parse_per_direction<dim>(corners[0],
+                                              "Geometry/Local refinement box");
+      const auto b = parse_per_direction<dim>(corners[1],
+                                              "Geometry/Local refinement box");
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          refinement_lower[d] = a[d];
+          refinement_upper[d] = b[d];
+        }
+    }
     prm.enter_subsection("Box");
     const auto lo =
       parse_per_direction<dim>(prm.get("Lower corner"),
@@ -124,6 +153,38 @@ namespace regolith::mesh
       tria->add_periodicity(pairs);
 
     tria->refine_global(global_refinements);
+    for (unsigned int r = 0; r < local_refinements; ++r)
+      {
+        for (const auto &cell : tria->active_cell_iterators())
+          if (cell->is_locally_owned())
+            {
+              bool inside = true;
+              for (unsigned int d = 0; d < dim; ++d)
+                inside = inside && cell->center()[d] >= refinement_lower[d] &&
+                         cell->center()[d] <= refinement_upper[d];
+              if (inside)
+                cell->set_refine_flag();
+            }
+        tria->execute_coarsening_and_refinement();
+      }
+
+    // deal.II 9.4's MatrixFree gives wrong face integrals where a periodic
+    // face has a finer or coarser periodic neighbour (seen here as lost
+    // contact preservation in 2D and 3D): refuse such meshes.
+    bool mismatch = false;
+    for (const auto &cell : tria->active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->has_periodic_neighbor(f) &&
+              (cell->periodic_neighbor_is_coarser(f) ||
+               cell->periodic_neighbor(f)->has_children()))
+            mismatch = true;
+    check_input(Utilities::MPI::max(mismatch ? 1 : 0,
+                                    tria->get_communicator()) == 0,
+                "Geometry/Local refinement box",
+                "the refined region reaches a periodic boundary, which would "
+                "put hanging faces on it; these are not supported (keep the "
+                "box at least one coarse cell away from periodic boundaries)");
     return tria;
   }
 

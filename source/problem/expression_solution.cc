@@ -79,6 +79,12 @@ namespace regolith::problem
                       default_pressure,
                       Anything(),
                       "Pressure in Pa, an expression of x, y, z and t.");
+    prm.declare_entry("Is exact solution",
+                      "false",
+                      dealii::Patterns::Bool(),
+                      "true if the expressions solve the Euler equations for "
+                      "all t (e.g. an advected density wave): error norms and "
+                      "refinement studies then compare against them.");
   }
 
 
@@ -130,6 +136,7 @@ namespace regolith::problem
         }
       return parser;
     };
+    exact    = prm.get_bool("Is exact solution");
     density  = make("Density", 1);
     velocity = make("Velocity", dim);
     pressure = make("Pressure", 1);

@@ -242,8 +242,9 @@ namespace regolith::problem
             check_input(!exact || solution->is_exact(),
                         "Boundary conditions/Types",
                         "'exact solution' needs an initial condition with an "
-                        "exact solution (isentropic vortex, or a Riemann "
-                        "problem in an ideal or stiffened gas)");
+                        "exact solution (isentropic vortex, a Riemann "
+                        "problem in an ideal or stiffened gas, or "
+                        "expressions with Is exact solution = true)");
             boundaries.types[id] = dg::BoundaryType::inflow;
             boundaries.inflow_states[id] =
               std::make_shared<ConservedStateFunction<dim>>(

@@ -81,7 +81,7 @@ namespace regolith::drivers
     bool                     quiet;
     std::vector<std::string> reports;
     unsigned int             study_levels;
-    unsigned int             checked_norm;
+    unsigned int             checked_variable, checked_norm;
     double                   minimum_order, maximum_order, error_bound;
   };
 } // namespace regolith::drivers

@@ -17,6 +17,8 @@ namespace regolith::mesh
    * An axis-aligned box [lower, upper] with per-direction subdivisions and
    * global refinements. Boundary ids: 2d on the lower and 2d + 1 on the
    * upper face of direction d (x-: 0, x+: 1, y-: 2, y+: 3, z-: 4, z+: 5).
+   * Optionally, cells in a box are refined further, which leaves hanging
+   * faces (2:1 balanced by p4est).
    */
   template <int dim>
   class BoxGeometry
@@ -40,6 +42,8 @@ namespace regolith::mesh
     dealii::Point<dim>        lower, upper;
     std::vector<unsigned int> subdivisions;
     unsigned int              global_refinements = 0;
+    unsigned int              local_refinements  = 0;
+    dealii::Point<dim>        refinement_lower, refinement_upper;
 
     /// Smallest cell size of the uniform mesh.
     double

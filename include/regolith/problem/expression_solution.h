@@ -40,7 +40,14 @@ namespace regolith::problem
     PrimitiveState<dim>
     value(const dealii::Point<dim> &x, double time) const override;
 
+    bool
+    is_exact() const override
+    {
+      return exact;
+    }
+
   private:
+    bool exact = false;
     std::unique_ptr<dealii::FunctionParser<dim>> density, velocity, pressure;
   };
 } // namespace regolith::problem
