@@ -13,6 +13,7 @@
 #include <regolith/base/application.h>
 #include <regolith/base/exceptions.h>
 #include <regolith/drivers/dg_driver.h>
+#include <regolith/drivers/fv_driver.h>
 #include <regolith/drivers/material_point.h>
 #include <regolith/eos/library.h>
 #include <regolith/material/material.h>
@@ -53,8 +54,10 @@ namespace
                       "Space dimension, 1 to 3.");
     prm.declare_entry("Driver",
                       "dg",
-                      Patterns::Selection("dg|material point"),
-                      "dg: the discontinuous Galerkin solver; material point: "
+                      Patterns::Selection("dg|finite volume|material point"),
+                      "dg: the discontinuous Galerkin solver; finite volume: "
+                      "the second-order MUSCL-Hancock reference solver "
+                      "(serial; subsection Finite volume); material point: "
                       "the constitutive-model driver (subsection Material "
                       "point).");
     prm.enter_subsection("Material");
@@ -66,6 +69,7 @@ namespace
     drivers::declare_material_point_parameters(prm);
     // The DG driver's parameters do not depend on the dimension.
     drivers::DGDriver<2>::declare_parameters(prm);
+    drivers::declare_finite_volume_parameters(prm);
   }
 
   /// The additional-information part of a deal.II exception.
@@ -143,6 +147,17 @@ namespace
          const unsigned int                          study_levels)
   {
     const drivers::DGDriver<dim> driver(prm, eos, MPI_COMM_WORLD);
+    driver.execute(directory, study_levels);
+  }
+
+  template <int dim>
+  void
+  run_finite_volume(dealii::ParameterHandler                   &prm,
+                    std::shared_ptr<const eos::EquationOfState> eos,
+                    const std::string                          &directory,
+                    const unsigned int                          study_levels)
+  {
+    const drivers::FVDriver<dim> driver(prm, eos, MPI_COMM_WORLD);
     driver.execute(directory, study_levels);
   }
 } // namespace
@@ -240,7 +255,16 @@ regolith::run_application(const std::vector<std::string> &arguments)
       prm.leave_subsection();
 
       const int dim = prm.get_integer("Dimension");
-      if (dim == 1)
+      if (prm.get("Driver") == "finite volume")
+        {
+          if (dim == 1)
+            run_finite_volume<1>(prm, eos, directory, study_levels);
+          else if (dim == 2)
+            run_finite_volume<2>(prm, eos, directory, study_levels);
+          else
+            run_finite_volume<3>(prm, eos, directory, study_levels);
+        }
+      else if (dim == 1)
         run_dg<1>(prm, eos, directory, study_levels);
       else if (dim == 2)
         run_dg<2>(prm, eos, directory, study_levels);

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#pragma once
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <regolith/drivers/dg_driver.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace regolith::drivers
+{
+  /**
+   * The run controls every flow driver shares, read from the entries that
+   * DGDriver::declare_parameters() declares: Time stepping (Courant number,
+   * End time, Maximum number of steps), Output (Output interval, Write
+   * fields, Statistics interval, Screen output, Report) and Refinement
+   * study. Written for the finite-volume driver; the DG driver could use it
+   * too.
+   */
+  struct RunSettings
+  {
+    /// Reads the entries; the caller stands at the top level.
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+
+    bool
+    wants(const std::string &report) const
+    {
+      return std::find(reports.begin(), reports.end(), report) != reports.end();
+    }
+
+    double                   courant = 0., end_time = 0.;
+    unsigned int             max_steps           = 0;
+    double                   output_interval     = 0.;
+    bool                     write_fields        = true;
+    unsigned int             statistics_interval = 10;
+    bool                     quiet               = false;
+    std::vector<std::string> reports;
+    unsigned int             study_levels = 0;
+    /// 0: L1, 1: L2, 2: Linf.
+    unsigned int checked_norm  = 1;
+    double       minimum_order = 0., maximum_order = 0., error_bound = 0.;
+  };
+
+
+  /**
+   * The checks of subsection Refinement study on the finest two levels of
+   * @p results (the density error in the checked norm): prints one
+   * "check: ..." line per requested check, in the DG driver's wording, and
+   * throws CheckFailed if one fails.
+   */
+  void
+  check_refinement_study(const std::vector<RunResult> &results,
+                         const RunSettings            &settings,
+                         MPI_Comm                      comm,
+                         int                           dim);
+} // namespace regolith::drivers
