@@ -44,8 +44,12 @@ def read_csv(path):
 
 
 def find_regolith():
-    candidates = sorted(glob.glob(os.path.join(REPO, "build*", "regolith")))
-    return candidates[0] if candidates else "regolith"
+    """build-mat/regolith if it exists, else the newest build*/regolith."""
+    own = os.path.join(REPO, "build-mat", "regolith")
+    if os.path.exists(own):
+        return own
+    candidates = glob.glob(os.path.join(REPO, "build*", "regolith"))
+    return max(candidates, key=os.path.getmtime) if candidates else "regolith"
 
 
 def run_cases(exe, work_dir):
@@ -68,6 +72,11 @@ def figure_hugoniot(data_dir, out):
         d = read_csv(os.path.join(data_dir, name + ".csv"))
         ax.plot([r / 1e3 for r in d["density"]],
                 [-s / 1e9 for s in d["stress_xx"]], style, label=label)
+        crushed = [i for i, f in enumerate(d["porosity"]) if f < 1e-3]
+        if name == "hugoniot_porous" and crushed:
+            i = crushed[0]
+            ax.plot(d["density"][i] / 1e3, -d["stress_xx"][i] / 1e9, "C3o",
+                    label=r"pores crushed out ($\phi < 10^{-3}$)")
     ax.set_xlabel(r"density  [g/cm$^3$]")
     ax.set_ylabel(r"shock normal stress $-\sigma_{xx}$  [GPa]")
     ax.set_ylim(0, 100)
@@ -90,7 +99,7 @@ def figure_temperature(data_dir, out):
         ax.plot([p / 1e9 for p in d["pressure"]], d["temperature"],
                 color=styles.get(start, "k"),
                 linestyle="-" if phi == "phi0.05" else "--",
-                label="from %s K, $\\phi_0$ = %s" % (start[1:], phi[4:]))
+                label="from %s K, $\\phi_0$ = %s" % (start[1:], phi[3:]))
         if melt is None or max(d["pressure"]) > max(melt["pressure"]):
             melt = d
     pairs = sorted(zip(melt["pressure"], melt["solidus"], melt["liquidus"]))
@@ -116,7 +125,7 @@ def figure_crush(data_dir, out):
                if p > 0.]
         ax.semilogy([f for f, _ in pts], [p for _, p in pts], color=color,
                     label=r"$\phi_0$ = %s, grain %.0f kg/m$^3$"
-                    % (name[4:], d["solid_density"][0]))
+                    % (name[3:], d["solid_density"][0]))
     ax.set_xlabel(r"porosity $\phi$")
     ax.set_ylabel("pressure  [GPa]")
     ax.set_title("Crush curves, uniaxial strain, bulk density 1.26 g/cm$^3$")

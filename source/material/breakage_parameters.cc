@@ -29,7 +29,7 @@ namespace regolith::material
       double BreakageParameters::*member;
     };
 
-    // Defaults: the paper's Table 2; the last four close the model
+    // Defaults: the paper's Table 2; the last five close the model
     // (PHYSICS_NOTES §3, doc/materials.md).
     const Entry entries[] = {
       {"k0",
@@ -86,7 +86,8 @@ namespace regolith::material
        &BreakageParameters::phi_b},
       {"phi_min",
        "0.05",
-       "Table 2 phi_min, smallest porosity, [0, phi_max).",
+       "Table 2 phi_min, densest granular packing (the granular cap is "
+       "infinite there; pore collapse acts below), [0, phi_max).",
        &BreakageParameters::phi_min},
       {"phi_max",
        "0.41",
@@ -128,7 +129,13 @@ namespace regolith::material
        "1e-6",
        "Floor of G as a fraction "
        "of g0, dimensionless, (0, 1] (closure).",
-       &BreakageParameters::minimum_shear_modulus}};
+       &BreakageParameters::minimum_shear_modulus},
+      {"Pore collapse yield stress",
+       "0.5e9",
+       "Y_m of the hollow-sphere pore-collapse cap "
+       "P = (2/3) Y_m ln(1/phi) (Carroll & Holt 1972) in Pa, > 0 (closure; "
+       "phi < 1e-3 above 4.6 Y_m).",
+       &BreakageParameters::pore_collapse_yield}};
   } // namespace
 
 
@@ -186,5 +193,8 @@ namespace regolith::material
     check_input(minimum_shear_modulus > 0. && minimum_shear_modulus <= 1.,
                 where("Minimum shear modulus fraction"),
                 "must be in (0, 1]");
+    check_input(pore_collapse_yield > 0.,
+                where("Pore collapse yield stress"),
+                "must be > 0 Pa");
   }
 } // namespace regolith::material

@@ -92,14 +92,22 @@ namespace regolith::material
       return p.Ys0 * ((1. - a) * x1 / (1. + x1) + a * x2 / (1. + x2));
     }
 
-    /// Compaction cap P_c(phi, B) (PHYSICS_NOTES §3 item 3).
+    /// Compaction cap P_c(phi, B) = min(P_g, P_m): the granular cap
+    /// P_g = Ys0 (1 - zeta B)[(phi_max - phi)/(phi - phi_min)]^(1/m)
+    /// (PHYSICS_NOTES §3 item 3; rearrangement and breakage, infinite at
+    /// phi_min) and the hollow-sphere pore collapse of the grain matrix,
+    /// P_m = (2/3) Y_m ln(1/phi) (Carroll & Holt 1972), which crushes the
+    /// pores out (phi < 1e-3 above 4.6 Y_m). Both rise as phi falls.
     double
     cap_pressure(const double phi, const double B) const
     {
-      if (phi <= p.phi_min)
+      if (phi <= 0.)
         return std::numeric_limits<double>::max();
+      const double P_m = 2. / 3. * p.pore_collapse_yield * std::log(1. / phi);
+      if (phi <= p.phi_min)
+        return P_m;
       const double x = std::max(p.phi_max - phi, 0.) / (phi - p.phi_min);
-      return p.Ys0 * (1. - p.zeta * B) * std::pow(x, 1. / p.m);
+      return std::min(P_m, p.Ys0 * (1. - p.zeta * B) * std::pow(x, 1. / p.m));
     }
 
     /// Critical-state porosity phi_cs(B) (item 5).

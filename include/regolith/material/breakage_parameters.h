@@ -34,10 +34,11 @@ namespace regolith::material
     double b       = 0.99;   ///< breakage limit
     double m       = 0.5;    ///< cap and critical-state exponent
     // Closure (PHYSICS_NOTES §3).
-    double initial_porosity      = 0.4;  ///< phi0 in [phi_min, phi_max]
-    double friction              = 0.6;  ///< granular friction mu_g
-    double dilatancy_bound       = 0.5;  ///< k_d in (0, 1]
-    double minimum_shear_modulus = 1e-6; ///< G >= this times g0
+    double initial_porosity      = 0.4;   ///< phi0 in [phi_min, phi_max]
+    double friction              = 0.6;   ///< granular friction mu_g
+    double dilatancy_bound       = 0.5;   ///< k_d in (0, 1]
+    double minimum_shear_modulus = 1e-6;  ///< G >= this times g0
+    double pore_collapse_yield   = 0.5e9; ///< Y_m of the hollow-sphere cap, Pa
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

@@ -56,9 +56,9 @@ namespace regolith::material
         e_eos = e - W / rho;
         // Cap: lower phi until (1 - phi) P_s(rho/(1 - phi), e) = P_c(phi, B).
         phi_c = phi_old;
-        if (phi_old > p.phi_min && P_of(phi_old) > cap_pressure(phi_old, B))
+        if (phi_old > 0. && P_of(phi_old) > cap_pressure(phi_old, B))
           {
-            double lo = p.phi_min, hi = phi_old;
+            double lo = 0., hi = phi_old;
             for (unsigned int it = 0; it < 60; ++it)
               {
                 const double mid                             = 0.5 * (lo + hi);
@@ -79,8 +79,19 @@ namespace regolith::material
           (phi_c - critical_porosity(B_old)) / (p.phi_max - p.phi_min);
         if (A_phi < 0.)
           A_phi = std::max(A_phi, -p.dilatancy_bound * Y / std::max(P_s_c, 1.));
-        const double phi_new =
-          std::clamp(phi_c - dgamma * A_phi, p.phi_min, p.phi_max);
+        double phi_new = std::clamp(phi_c - dgamma * A_phi, 0., p.phi_max);
+        // Bulking stays inside the cap: P(phi) - P_c(phi) rises with phi, so
+        // its root bounds the admissible porosity at (rho, e).
+        if (phi_new > phi_c && P_of(phi_new) > cap_pressure(phi_new, B))
+          {
+            double lo = phi_c, hi = phi_new;
+            for (unsigned int it = 0; it < 60; ++it)
+              {
+                const double mid                             = 0.5 * (lo + hi);
+                (P_of(mid) > cap_pressure(mid, B) ? hi : lo) = mid;
+              }
+            phi_new = lo;
+          }
         // Breakage, eq. (10a): dB = beta_B w(phi) (b - B) d(inelastic),
         // active past the onset strain eps_vc.
         const double d_compaction  = (phi_old - phi_c) / (1. - phi_c);
