@@ -186,6 +186,11 @@ namespace regolith::drivers
              std::log(ratio_h);
     };
 
+    double round_off_scale = 0.;
+    for (const auto &variable : results[0].errors->values)
+      for (const double value : variable)
+        round_off_scale = std::max(round_off_scale, value);
+
     std::ofstream csv(directory + "/convergence.csv");
     csv << "level,cells,dofs";
     for (unsigned int v = 0; v < postprocess::ErrorNorms::n_variables; ++v)
@@ -217,8 +222,11 @@ namespace regolith::drivers
             }
         csv << ',' << results[l].wall_time << '\n';
 
+        // An EOC of errors at round-off level is noise: leave it out.
         auto rate = [&](const unsigned int v, const unsigned int n) {
-          return l > 0 ? format("%5.2f", eoc(l, v, n)) : std::string("    -");
+          const bool resolved = e[v][n] > 1e-11 * round_off_scale;
+          return l > 0 && resolved ? format("%5.2f", eoc(l, v, n)) :
+                                     std::string("    -");
         };
         std::printf("%5u %9llu %10llu | %11.5e %s %11.5e %s %11.5e %s | "
                     "%11.5e %s | %11.5e %s",

@@ -53,11 +53,11 @@ namespace regolith::mesh
                       "whose centre lies in the Local refinement box; gives a "
                       "mesh with hanging faces (0 to 10).");
     prm.declare_entry("Local refinement box",
-                      "0, 0, 0; 0, 0, 0",
+                      "0; 0",
                       Patterns::Anything(),
                       "Lower and upper corner (m) of the region refined by "
-                      "Local refinements, as 'x0, y0, z0; x1, y1, z1' (as many "
-                      "coordinates as the dimension).");
+                      "Local refinements, as 'x0, y0, z0; x1, y1, z1' (one "
+                      "value for all directions, or one per direction).");
     prm.leave_subsection();
   }
 
