@@ -23,7 +23,6 @@ import math
 import os
 import subprocess
 import sys
-import time
 
 import matplotlib
 
@@ -139,9 +138,10 @@ end
 """
 
 # Cylindrical Sedov blast on the quarter plane [0, 1.2]^2 (walls on the
-# axes): E = 0.311357 J/m (whole plane, a quarter in the domain) puts the shock at r = 1 at t = 1 for
-# gamma = 1.4 (Kamm & Timmes 2007). The energy is a Gaussian of width
-# 0.04 m, so the initial data are smooth on every mesh.
+# axes), energy E = 0.311357 J/m in the whole plane (a quarter in the
+# domain) as a Gaussian of width 0.04 m, so the initial data are smooth on
+# every mesh. Self-similar radius R = (E t^2 / (alpha rho))^(1/4) with
+# Sedov's cylindrical constant alpha = 0.984 for gamma = 1.4: R(1) = 0.750.
 SEDOV_ENERGY = 0.311357
 SEDOV = """set Dimension = 2
 {gas}
@@ -211,15 +211,29 @@ class Runner:
                    "--set", "Output/Output directory=" + directory]
         for s in settings:
             command += ["--set", s]
-        start = time.time()
-        process = subprocess.run(command, capture_output=True, text=True)
-        elapsed = time.time() - start
-        result = {"name": name, "status": "ok", "wall": elapsed}
-        if process.returncode != 0:
+        # A run whose command and status are stored is not repeated
+        # (delete the work directory to redo everything).
+        stamp = os.path.join(directory, "status.json")
+        cached = None
+        if os.path.isfile(stamp):
+            with open(stamp) as f:
+                cached = json.load(f)
+            if cached.get("command") != command or \
+                    cached.get("prm") != prm_text:
+                cached = None
+        if cached is None:
+            process = subprocess.run(command, capture_output=True, text=True)
             message = (process.stderr or process.stdout).strip().splitlines()
+            cached = {"command": command, "prm": prm_text,
+                      "returncode": process.returncode,
+                      "message": message[-1] if message else ""}
+            with open(stamp, "w") as f:
+                json.dump(cached, f)
+        result = {"name": name, "status": "ok", "wall": 0.}
+        if cached["returncode"] != 0:
             result["status"] = "failed: " + (
-                "unphysical state" if process.returncode == 2 else
-                (message[-1] if message else "exit %d" % process.returncode))
+                "unphysical state" if cached["returncode"] == 2 else
+                (cached["message"] or "exit %d" % cached["returncode"]))
             print("  %-40s %s" % (name, result["status"]), flush=True)
             return result
         with open(os.path.join(directory, "summary.json")) as f:
@@ -337,7 +351,7 @@ def main():
 
     print("Isentropic vortex", flush=True)
     for degree in range(4):
-        for refinements in ([2, 3] if q else [2, 3, 4, 5]):
+        for refinements in ([2, 3] if q else [2, 3, 4]):
             r = runner.run("vortex_dg%d_r%d" % (degree, refinements),
                            VORTEX.format(gas=GAS.format(gamma=1.4),
                                          refinements=refinements,
@@ -360,8 +374,9 @@ def main():
                       SEDOV.format(refinements=6 if q else 7, **sedov),
                       fv_settings())
     notes["Sedov"] = ("reference: FV on %d^2 cells, shock radius %.4f; "
-                      "self-similar radius 1" % (3 * 2 ** (6 if q else 7),
-                                                 shock_radius(sref["probe"])))
+                      "self-similar radius (E / 0.984)^(1/4) = %.3f" % (3 * 2 ** (6 if q else 7),
+                                                 shock_radius(sref["probe"]),
+                                                 (SEDOV_ENERGY / 0.984) ** 0.25))
     sedov_profiles = {"FV reference": sref["probe"]}
     runs = [("DG k=%d" % k, "sedov_dg%d_r%d" % (k, r), r,
              dg_settings(k, "SSP RK3", 0.4)) for k in range(4)
@@ -445,7 +460,7 @@ def write_outputs(rows, notes, sedov_profiles):
                 lw=2 if label == "FV reference" else 1)
     ax.set_xlabel("r (m)")
     ax.set_ylabel("density (kg/m^3) along the diagonal")
-    ax.axvline(1.0, color="k", lw=0.5, ls=":")
+    ax.axvline((SEDOV_ENERGY / 0.984) ** 0.25, color="k", lw=0.5, ls=":")
     ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(OUT, "sedov_profile.png"), dpi=110)
