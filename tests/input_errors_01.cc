@@ -101,7 +101,9 @@ main(int argc, char **argv)
            valid,
            {"case.prm", "--set", "Dimension=4"});
   run_case("parameter file that does not exist", valid, {"no_such_file.prm"});
-  run_case("bad --refinement-study", valid, {"case.prm", "--refinement-study", "x"});
+  run_case("bad --refinement-study",
+           valid,
+           {"case.prm", "--refinement-study", "x"});
   run_case("refinement study without exact solution",
            valid + "subsection Initial conditions\n  set Type = expressions\n"
                    "end\n",

@@ -4,7 +4,6 @@
 #include <deal.II/base/utilities.h>
 
 #include <deal.II/dofs/dof_handler.h>
-
 #include <deal.II/fe/fe_dgq.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/mapping_q1.h>
@@ -169,14 +168,16 @@ namespace regolith::drivers
     prm.leave_subsection();
 
     prm.enter_subsection("Refinement study");
-    study_levels  = prm.get_integer("Number of levels");
-    checked_variable = prm.get("Checked variable") == "density" ? 0 :
-                       (prm.get("Checked variable") == "velocity" ? 1 : 2);
-    checked_norm  = prm.get("Checked norm") == "L1" ? 0 :
-                    (prm.get("Checked norm") == "L2" ? 1 : 2);
-    minimum_order = prm.get_double("Minimum order");
-    maximum_order = prm.get_double("Maximum order");
-    error_bound   = prm.get_double("Error bound");
+    study_levels     = prm.get_integer("Number of levels");
+    checked_variable = prm.get("Checked variable") == "density" ?
+                         0 :
+                         (prm.get("Checked variable") == "velocity" ? 1 : 2);
+    checked_norm     = prm.get("Checked norm") == "L1" ?
+                         0 :
+                         (prm.get("Checked norm") == "L2" ? 1 : 2);
+    minimum_order    = prm.get_double("Minimum order");
+    maximum_order    = prm.get_double("Maximum order");
+    error_bound      = prm.get_double("Error bound");
     prm.leave_subsection();
 
     const bool wants_errors =
@@ -224,8 +225,12 @@ namespace regolith::drivers
     result.n_dofs      = dof_handler.n_dofs();
     result.n_rk_stages = integrator.n_stages();
 
-    log.banner(dim, degree, result.n_cells, result.n_dofs,
-               Utilities::MPI::n_mpi_processes(comm), n_simd_lanes,
+    log.banner(dim,
+               degree,
+               result.n_cells,
+               result.n_dofs,
+               Utilities::MPI::n_mpi_processes(comm),
+               n_simd_lanes,
                problem.describe_boundaries());
 
     problem::ConservedStateFunction<dim> initial(problem.solution, eos, 0.);
@@ -239,14 +244,17 @@ namespace regolith::drivers
           std::filesystem::create_directories(directory);
         MPI_Barrier(comm);
         if (write_fields)
-          fields = std::make_unique<postprocess::FieldOutput<dim>>(directory, eos);
+          fields =
+            std::make_unique<postprocess::FieldOutput<dim>>(directory, eos);
         statistics = std::make_unique<postprocess::StatisticsFile<dim>>(
-          directory + "/statistics.csv", comm);
+          directory + "/statistics.csv",
+          comm);
       }
 
     std::vector<std::string> statistics_lines;
     unsigned int             n_outputs = 0;
-    auto write_outputs = [&](const dg::VectorType &w, const double t,
+    auto                     write_outputs = [&](const dg::VectorType             &w,
+                             const double                      t,
                              const dg::SolutionIntegrals<dim> &s) {
       if (fields)
         fields->write(mapping, dof_handler, w, t);
@@ -269,9 +277,9 @@ namespace regolith::drivers
 
     // Time loop.
     double       time = 0., dt = 0.;
-    unsigned int step        = 0;
-    double       next_output = output_interval > 0. ? output_interval : end_time;
-    Timer        stepping_timer;
+    unsigned int step  = 0;
+    double next_output = output_interval > 0. ? output_interval : end_time;
+    Timer  stepping_timer;
     stepping_timer.stop();
     while (time < end_time * (1. - 1e-12) && step < max_steps)
       {
@@ -286,7 +294,7 @@ namespace regolith::drivers
             throw UnphysicalStateError(
               describe_inadmissible_state(admissible, comm, step, time));
           }
-        dt = std::min({dt, end_time - time, next_output - time});
+        dt        = std::min({dt, end_time - time, next_output - time});
         last_good = solution;
 
         stepping_timer.start();
@@ -301,12 +309,15 @@ namespace regolith::drivers
         if (output_now)
           {
             write_outputs(solution, time, op->compute_integrals(solution));
-            next_output =
-              output_interval > 0. ?
-                std::min(end_time, next_output + output_interval) :
-                end_time;
+            next_output = output_interval > 0. ?
+                            std::min(end_time, next_output + output_interval) :
+                            end_time;
           }
-        log.progress(step, time, dt, end_time, wall_timer.wall_time(),
+        log.progress(step,
+                     time,
+                     dt,
+                     end_time,
+                     wall_timer.wall_time(),
                      result.n_dofs * result.n_rk_stages * double(step) /
                        std::max(stepping_timer.wall_time(), 1e-30));
       }
@@ -331,8 +342,12 @@ namespace regolith::drivers
     result.momentum_change =
       momentum_change(initial_integrals, final_integrals);
     if (problem.solution->is_exact())
-      result.errors = postprocess::compute_error_norms(
-        mapping, dof_handler, solution, *problem.solution, *eos, time);
+      result.errors = postprocess::compute_error_norms(mapping,
+                                                       dof_handler,
+                                                       solution,
+                                                       *problem.solution,
+                                                       *eos,
+                                                       time);
     result.wall_time = wall_timer.wall_time();
 
     if (write_files && root)
@@ -340,7 +355,8 @@ namespace regolith::drivers
     log.finish(result.n_steps, result.wall_time, result.throughput);
     if (!quiet)
       log.message("Results in " + directory + "/");
-    if (std::find(reports.begin(), reports.end(), "statistics") != reports.end())
+    if (std::find(reports.begin(), reports.end(), "statistics") !=
+        reports.end())
       for (const auto &line : statistics_lines)
         log.report(line);
     return result;
@@ -385,35 +401,39 @@ namespace regolith::drivers
     std::vector<RunResult> results;
     for (unsigned int level = 0; level < levels; ++level)
       {
-        results.push_back(run(directory + "/level_" + std::to_string(level),
-                              level,
-                              true));
+        results.push_back(
+          run(directory + "/level_" + std::to_string(level), level, true));
         print_report(results.back());
       }
     write_convergence_table(results, directory, comm, quiet, dim);
 
     // The checks a user (or a test) asked for.
-    const char  *norm   = checked_norm == 0 ? "L1" : (checked_norm == 1 ? "L2" : "Linf");
-    const unsigned int v = checked_variable;
-    const char *variable = postprocess::ErrorNorms::names[v];
-    const double e_fine = results.back().errors->values[v][checked_norm];
-    const double e_prev = results[results.size() - 2].errors->values[v][checked_norm];
-    const double eoc =
-      std::log(e_prev / e_fine) /
-      std::log(std::pow(double(results.back().n_dofs) /
-                          results[results.size() - 2].n_dofs,
-                        1. / dim));
-    bool       passed = true;
-    RunLog     log(comm, false);
-    char       line[256];
+    const char *norm =
+      checked_norm == 0 ? "L1" : (checked_norm == 1 ? "L2" : "Linf");
+    const unsigned int v        = checked_variable;
+    const char        *variable = postprocess::ErrorNorms::names[v];
+    const double       e_fine = results.back().errors->values[v][checked_norm];
+    const double       e_prev =
+      results[results.size() - 2].errors->values[v][checked_norm];
+    const double eoc = std::log(e_prev / e_fine) /
+                       std::log(std::pow(double(results.back().n_dofs) /
+                                           results[results.size() - 2].n_dofs,
+                                         1. / dim));
+    bool   passed = true;
+    RunLog log(comm, false);
+    char   line[256];
     if (minimum_order > 0. || maximum_order > 0.)
       {
-        const bool ok = eoc >= minimum_order &&
-                        (maximum_order <= 0. || eoc <= maximum_order);
-        std::snprintf(line, sizeof(line),
+        const bool ok =
+          eoc >= minimum_order && (maximum_order <= 0. || eoc <= maximum_order);
+        std::snprintf(line,
+                      sizeof(line),
                       "check: %s %s EOC on the finest level %.2f in "
                       "[%.2f, %s]: %s",
-                      variable, norm, eoc, minimum_order,
+                      variable,
+                      norm,
+                      eoc,
+                      minimum_order,
                       maximum_order > 0. ?
                         (std::to_string(maximum_order).substr(0, 4)).c_str() :
                         "inf",
@@ -424,10 +444,15 @@ namespace regolith::drivers
     if (error_bound > 0.)
       {
         const bool ok = e_fine <= error_bound;
-        std::snprintf(line, sizeof(line),
+        std::snprintf(line,
+                      sizeof(line),
                       "check: %s %s error on the finest level %.5e <= "
                       "%.5e: %s",
-                      variable, norm, e_fine, error_bound, ok ? "yes" : "no");
+                      variable,
+                      norm,
+                      e_fine,
+                      error_bound,
+                      ok ? "yes" : "no");
         log.report(line);
         passed = passed && ok;
       }

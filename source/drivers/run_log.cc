@@ -26,7 +26,12 @@ namespace regolith::drivers
       return;
     std::printf("regolith DG: %dD, degree %u, %llu cells, %llu DoFs, %u MPI "
                 "rank(s), SIMD width %u double(s)\n",
-                dim, degree, n_cells, n_dofs, n_ranks, n_lanes);
+                dim,
+                degree,
+                n_cells,
+                n_dofs,
+                n_ranks,
+                n_lanes);
     std::printf("  boundaries: %s\n", boundaries.c_str());
     std::fflush(stdout);
   }
@@ -47,11 +52,16 @@ namespace regolith::drivers
       return;
     last_progress        = wall_time;
     const double percent = 100. * time / end_time;
-    const double eta =
-      time > 0. ? wall_time * (end_time - time) / time : 0.;
+    const double eta = time > 0. ? wall_time * (end_time - time) / time : 0.;
     std::printf("step %7u  t = %.6e (%5.1f%%)  dt = %.3e  wall %7.1f s  ETA "
                 "%7.1f s  %.3e DoF*stages/s\n",
-                step, time, percent, dt, wall_time, eta, throughput);
+                step,
+                time,
+                percent,
+                dt,
+                wall_time,
+                eta,
+                throughput);
     std::fflush(stdout);
   }
 
@@ -65,7 +75,9 @@ namespace regolith::drivers
       return;
     std::printf("Done: %u steps in %.2f s, %.3e DoF*stages/s in the RK "
                 "stages\n",
-                n_steps, wall_time, throughput);
+                n_steps,
+                wall_time,
+                throughput);
     std::fflush(stdout);
   }
 

@@ -43,7 +43,8 @@ namespace regolith::drivers
     double change = 0.;
     for (unsigned int d = 0; d < dim; ++d)
       change += std::pow(final.momentum[d] - initial.momentum[d], 2);
-    const double scale = std::sqrt(2. * std::abs(initial.mass * initial.energy));
+    const double scale =
+      std::sqrt(2. * std::abs(initial.mass * initial.energy));
     return std::sqrt(change) / (scale > 0. ? scale : 1.);
   }
 
@@ -55,10 +56,10 @@ namespace regolith::drivers
     std::string line = "t=" + g6(time) + " mass=" + g6(s.mass);
     const char *axes = "xyz";
     for (unsigned int d = 0; d < dim; ++d)
-      line += std::string(" momentum_") + axes[d] + "=" +
-              g6(std::abs(s.momentum[d]) < 1e-12 * std::abs(s.mass) ?
-                   0. :
-                   s.momentum[d]);
+      line +=
+        std::string(" momentum_") + axes[d] + "=" +
+        g6(std::abs(s.momentum[d]) < 1e-12 * std::abs(s.mass) ? 0. :
+                                                                s.momentum[d]);
     line += " energy=" + g6(s.energy) + " min_density=" + g6(s.min_density) +
             " max_density=" + g6(s.max_density) +
             " min_pressure=" + g6(s.min_pressure) +
@@ -76,8 +77,11 @@ namespace regolith::drivers
   {
     // The lowest rank that saw a bad state tells the others.
     const unsigned int me = dealii::Utilities::MPI::this_mpi_process(comm);
-    const unsigned int reporter = dealii::Utilities::MPI::min(
-      report.admissible ? dealii::numbers::invalid_unsigned_int : me, comm);
+    const unsigned int reporter =
+      dealii::Utilities::MPI::min(report.admissible ?
+                                    dealii::numbers::invalid_unsigned_int :
+                                    me,
+                                  comm);
     double data[5] = {report.density, report.internal_energy, 0., 0., 0.};
     for (unsigned int d = 0; d < dim; ++d)
       data[2 + d] = report.position[d];
@@ -94,7 +98,11 @@ namespace regolith::drivers
                       "projected initial data. A high polynomial degree on a "
                       "coarse mesh overshoots at discontinuities: refine the "
                       "mesh, lower the degree or smooth the data.",
-                      data[0], data[1], data[2], data[3], data[4]);
+                      data[0],
+                      data[1],
+                      data[2],
+                      data[3],
+                      data[4]);
         return text;
       }
     std::snprintf(text,
@@ -103,7 +111,13 @@ namespace regolith::drivers
                   "%.6g kg/m^3, specific internal energy = %.6g J/kg at "
                   "x = (%.6g, %.6g, %.6g). The last good state (before "
                   "this step) was written to the output directory.",
-                  step, time, data[0], data[1], data[2], data[3], data[4]);
+                  step,
+                  time,
+                  data[0],
+                  data[1],
+                  data[2],
+                  data[3],
+                  data[4]);
     return text;
   }
 
@@ -177,14 +191,14 @@ namespace regolith::drivers
     if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
       return;
     const char *norm_names[3] = {"L1", "L2", "Linf"};
-    auto eoc = [&](const unsigned int l, const unsigned int v, const unsigned int n) {
-      const double ratio_h = std::pow(double(results[l].n_dofs) /
-                                        results[l - 1].n_dofs,
-                                      1. / dim);
-      return std::log(results[l - 1].errors->values[v][n] /
-                      results[l].errors->values[v][n]) /
-             std::log(ratio_h);
-    };
+    auto        eoc =
+      [&](const unsigned int l, const unsigned int v, const unsigned int n) {
+        const double ratio_h =
+          std::pow(double(results[l].n_dofs) / results[l - 1].n_dofs, 1. / dim);
+        return std::log(results[l - 1].errors->values[v][n] /
+                        results[l].errors->values[v][n]) /
+               std::log(ratio_h);
+      };
 
     double round_off_scale = 0.;
     for (const auto &variable : results[0].errors->values)
@@ -195,9 +209,9 @@ namespace regolith::drivers
     csv << "level,cells,dofs";
     for (unsigned int v = 0; v < postprocess::ErrorNorms::n_variables; ++v)
       for (unsigned int n = 0; n < 3; ++n)
-        csv << ',' << postprocess::ErrorNorms::names[v] << '_'
-            << norm_names[n] << ',' << postprocess::ErrorNorms::names[v]
-            << '_' << norm_names[n] << "_eoc";
+        csv << ',' << postprocess::ErrorNorms::names[v] << '_' << norm_names[n]
+            << ',' << postprocess::ErrorNorms::names[v] << '_' << norm_names[n]
+            << "_eoc";
     csv << ",wall_time\n";
     csv.precision(10);
 
@@ -206,8 +220,19 @@ namespace regolith::drivers
                 results.back().final_time);
     std::printf("%5s %9s %10s | %11s %5s %11s %5s %11s %5s | %11s %5s | %11s "
                 "%5s%s\n",
-                "level", "cells", "DoFs", "rho L1", "EOC", "rho L2", "EOC",
-                "rho Linf", "EOC", "u L2", "EOC", "p L2", "EOC",
+                "level",
+                "cells",
+                "DoFs",
+                "rho L1",
+                "EOC",
+                "rho L2",
+                "EOC",
+                "rho Linf",
+                "EOC",
+                "u L2",
+                "EOC",
+                "p L2",
+                "EOC",
                 quiet ? "" : " |  wall (s)");
     for (unsigned int l = 0; l < results.size(); ++l)
       {
@@ -230,9 +255,18 @@ namespace regolith::drivers
         };
         std::printf("%5u %9llu %10llu | %11.5e %s %11.5e %s %11.5e %s | "
                     "%11.5e %s | %11.5e %s",
-                    l, results[l].n_cells, results[l].n_dofs, e[0][0],
-                    rate(0, 0).c_str(), e[0][1], rate(0, 1).c_str(), e[0][2],
-                    rate(0, 2).c_str(), e[1][1], rate(1, 1).c_str(), e[2][1],
+                    l,
+                    results[l].n_cells,
+                    results[l].n_dofs,
+                    e[0][0],
+                    rate(0, 0).c_str(),
+                    e[0][1],
+                    rate(0, 1).c_str(),
+                    e[0][2],
+                    rate(0, 2).c_str(),
+                    e[1][1],
+                    rate(1, 1).c_str(),
+                    e[2][1],
                     rate(2, 1).c_str());
         if (!quiet)
           std::printf(" | %9.2f", results[l].wall_time);
@@ -244,11 +278,14 @@ namespace regolith::drivers
   }
 
   template double
-  momentum_change(const dg::SolutionIntegrals<1> &, const dg::SolutionIntegrals<1> &);
+  momentum_change(const dg::SolutionIntegrals<1> &,
+                  const dg::SolutionIntegrals<1> &);
   template double
-  momentum_change(const dg::SolutionIntegrals<2> &, const dg::SolutionIntegrals<2> &);
+  momentum_change(const dg::SolutionIntegrals<2> &,
+                  const dg::SolutionIntegrals<2> &);
   template double
-  momentum_change(const dg::SolutionIntegrals<3> &, const dg::SolutionIntegrals<3> &);
+  momentum_change(const dg::SolutionIntegrals<3> &,
+                  const dg::SolutionIntegrals<3> &);
   template std::string
   format_statistics(double, const dg::SolutionIntegrals<1> &);
   template std::string
@@ -256,9 +293,18 @@ namespace regolith::drivers
   template std::string
   format_statistics(double, const dg::SolutionIntegrals<3> &);
   template std::string
-  describe_inadmissible_state(const dg::AdmissibilityReport<1> &, MPI_Comm, unsigned int, double);
+  describe_inadmissible_state(const dg::AdmissibilityReport<1> &,
+                              MPI_Comm,
+                              unsigned int,
+                              double);
   template std::string
-  describe_inadmissible_state(const dg::AdmissibilityReport<2> &, MPI_Comm, unsigned int, double);
+  describe_inadmissible_state(const dg::AdmissibilityReport<2> &,
+                              MPI_Comm,
+                              unsigned int,
+                              double);
   template std::string
-  describe_inadmissible_state(const dg::AdmissibilityReport<3> &, MPI_Comm, unsigned int, double);
+  describe_inadmissible_state(const dg::AdmissibilityReport<3> &,
+                              MPI_Comm,
+                              unsigned int,
+                              double);
 } // namespace regolith::drivers

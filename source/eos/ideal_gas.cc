@@ -31,7 +31,8 @@ namespace regolith::eos
     gamma = prm.get_double("Gamma");
     cv    = prm.get_double("Specific heat at constant volume");
     check_input(gamma > 1., path + "/Gamma", "must be > 1");
-    check_input(cv > 0., path + "/Specific heat at constant volume",
+    check_input(cv > 0.,
+                path + "/Specific heat at constant volume",
                 "must be > 0");
   }
 } // namespace regolith::eos

@@ -16,10 +16,11 @@ namespace regolith::eos
     /// One entry of the list: how to declare and build a model.
     struct Entry
     {
-      std::string                                          name;
-      std::function<void(dealii::ParameterHandler &)>      declare;
-      std::function<std::unique_ptr<EquationOfState>(
-        dealii::ParameterHandler &, const std::string &)>  create;
+      std::string                                     name;
+      std::function<void(dealii::ParameterHandler &)> declare;
+      std::function<std::unique_ptr<EquationOfState>(dealii::ParameterHandler &,
+                                                     const std::string &)>
+        create;
     };
 
     template <typename Model>
@@ -100,7 +101,7 @@ namespace regolith::eos
           prm.leave_subsection();
           return eos;
         }
-    throw InputError("Parameter <" + path + "/Model>: unknown model '" +
-                     name + "'");
+    throw InputError("Parameter <" + path + "/Model>: unknown model '" + name +
+                     "'");
   }
 } // namespace regolith::eos

@@ -42,7 +42,8 @@ namespace regolith::eos
     cv    = prm.get_double("Specific heat at constant volume");
     check_input(gamma > 1., path + "/Gamma", "must be > 1");
     check_input(pi >= 0., path + "/Reference pressure", "must be >= 0");
-    check_input(cv > 0., path + "/Specific heat at constant volume",
+    check_input(cv > 0.,
+                path + "/Specific heat at constant volume",
                 "must be > 0");
   }
 } // namespace regolith::eos

@@ -4,7 +4,6 @@
 
 #include <deal.II/distributed/shared_tria.h>
 #include <deal.II/distributed/tria.h>
-
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
 
@@ -70,15 +69,16 @@ namespace regolith::mesh
     global_refinements = prm.get_integer("Global refinements");
     local_refinements  = prm.get_integer("Local refinements");
     {
-      const auto corners = dealii::Utilities::split_string_list(
-        prm.get("Local refinement box"), ';');
+      const auto corners =
+        dealii::Utilities::split_string_list(prm.get("Local refinement box"),
+                                             ';');
       check_input(corners.size() == 2,
                   "Geometry/Local refinement box",
                   "expected 'lower corner; upper corner'");
-      const auto a = parse_per_direction<dim>(corners[0],
-                                              "Geometry/Local refinement box");
-      const auto b = parse_per_direction<dim>(corners[1],
-                                              "Geometry/Local refinement box");
+      const auto a =
+        parse_per_direction<dim>(corners[0], "Geometry/Local refinement box");
+      const auto b =
+        parse_per_direction<dim>(corners[1], "Geometry/Local refinement box");
       for (unsigned int d = 0; d < dim; ++d)
         {
           refinement_lower[d] = a[d];
@@ -86,15 +86,12 @@ namespace regolith::mesh
         }
     }
     prm.enter_subsection("Box");
-    const auto lo =
-      parse_per_direction<dim>(prm.get("Lower corner"),
-                               "Geometry/Box/Lower corner");
-    const auto hi =
-      parse_per_direction<dim>(prm.get("Upper corner"),
-                               "Geometry/Box/Upper corner");
-    const auto n =
-      parse_per_direction<dim>(prm.get("Subdivisions"),
-                               "Geometry/Box/Subdivisions");
+    const auto lo = parse_per_direction<dim>(prm.get("Lower corner"),
+                                             "Geometry/Box/Lower corner");
+    const auto hi = parse_per_direction<dim>(prm.get("Upper corner"),
+                                             "Geometry/Box/Upper corner");
+    const auto n  = parse_per_direction<dim>(prm.get("Subdivisions"),
+                                            "Geometry/Box/Subdivisions");
     prm.leave_subsection();
     prm.leave_subsection();
 
@@ -139,16 +136,23 @@ namespace regolith::mesh
     else
       tria = std::make_unique<parallel::distributed::Triangulation<dim>>(comm);
 
-    GridGenerator::subdivided_hyper_rectangle(
-      *tria, subdivisions, lower, upper, true);
+    GridGenerator::subdivided_hyper_rectangle(*tria,
+                                              subdivisions,
+                                              lower,
+                                              upper,
+                                              true);
 
-    std::vector<GridTools::PeriodicFacePair<
-      typename Triangulation<dim>::cell_iterator>>
+    std::vector<
+      GridTools::PeriodicFacePair<typename Triangulation<dim>::cell_iterator>>
       pairs;
     for (unsigned int d = 0; d < dim; ++d)
       if (periodic[d])
-        GridTools::collect_periodic_faces(
-          static_cast<Triangulation<dim> &>(*tria), 2 * d, 2 * d + 1, d, pairs);
+        GridTools::collect_periodic_faces(static_cast<Triangulation<dim> &>(
+                                            *tria),
+                                          2 * d,
+                                          2 * d + 1,
+                                          d,
+                                          pairs);
     if (!pairs.empty())
       tria->add_periodicity(pairs);
 

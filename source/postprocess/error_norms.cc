@@ -21,9 +21,9 @@ namespace regolith::postprocess
                       const double                           time)
   {
     using namespace dealii;
-    const unsigned int degree = dof_handler.get_fe().degree;
-    const QGauss<dim>  quadrature(degree + 2);
-    FEValues<dim>      fe_values(mapping,
+    const unsigned int          degree = dof_handler.get_fe().degree;
+    const QGauss<dim>           quadrature(degree + 2);
+    FEValues<dim>               fe_values(mapping,
                             dof_handler.get_fe(),
                             quadrature,
                             update_values | update_JxW_values |
@@ -39,7 +39,7 @@ namespace regolith::postprocess
           fe_values.get_function_values(solution, w);
           for (unsigned int q = 0; q < quadrature.size(); ++q)
             {
-              const auto   s   = exact.value(fe_values.quadrature_point(q), time);
+              const auto   s = exact.value(fe_values.quadrature_point(q), time);
               const double rho = w[q][0];
               Tensor<1, dim> u;
               for (unsigned int d = 0; d < dim; ++d)

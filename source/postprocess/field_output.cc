@@ -11,9 +11,8 @@
 namespace regolith::postprocess
 {
   template <int dim>
-  FieldOutput<dim>::FieldOutput(
-    const std::string                          &directory,
-    std::shared_ptr<const eos::EquationOfState> eos)
+  FieldOutput<dim>::FieldOutput(const std::string &directory,
+                                std::shared_ptr<const eos::EquationOfState> eos)
     : directory(directory)
     , derived(eos)
   {}
@@ -31,7 +30,7 @@ namespace regolith::postprocess
     const MPI_Comm     comm   = dof_handler.get_communicator();
     const unsigned int degree = dof_handler.get_fe().degree;
 
-    DataOut<dim> data_out;
+    DataOut<dim>          data_out;
     DataOutBase::VtkFlags flags;
     flags.write_higher_order_cells = degree > 1;
     flags.time                     = time;
@@ -48,8 +47,12 @@ namespace regolith::postprocess
     data_out.build_patches(mapping,
                            std::max(1u, degree),
                            DataOut<dim>::curved_inner_cells);
-    const std::string pvtu = data_out.write_vtu_with_pvtu_record(
-      directory + "/", name, records.size(), comm, 4);
+    const std::string pvtu =
+      data_out.write_vtu_with_pvtu_record(directory + "/",
+                                          name,
+                                          records.size(),
+                                          comm,
+                                          4);
     records.emplace_back(time, pvtu);
 
     if (Utilities::MPI::this_mpi_process(comm) == 0)

@@ -42,10 +42,10 @@ namespace regolith::postprocess
   {
     prm.enter_subsection("Line probe");
     const unsigned int n = prm.get_integer("Number of points");
-    const auto a = parse_per_direction<dim>(prm.get("Start point"),
+    const auto         a = parse_per_direction<dim>(prm.get("Start point"),
                                             path + "/Line probe/Start point");
-    const auto b =
-      parse_per_direction<dim>(prm.get("End point"), path + "/Line probe/End point");
+    const auto         b = parse_per_direction<dim>(prm.get("End point"),
+                                            path + "/Line probe/End point");
     prm.leave_subsection();
     check_input(n != 1,
                 path + "/Line probe/Number of points",
@@ -72,8 +72,11 @@ namespace regolith::postprocess
     using namespace dealii;
     solution.update_ghost_values();
     Utilities::MPI::RemotePointEvaluation<dim> cache(1e-8);
-    const auto values = VectorTools::point_values<dim + 2>(
-      mapping, dof_handler, solution, points, cache);
+    const auto values = VectorTools::point_values<dim + 2>(mapping,
+                                                           dof_handler,
+                                                           solution,
+                                                           points,
+                                                           cache);
     AssertThrow(cache.all_points_found(),
                 ExcMessage("Output/Line probe: some points lie outside the "
                            "domain"));
@@ -85,15 +88,15 @@ namespace regolith::postprocess
     out << std::setprecision(10);
     for (unsigned int i = 0; i < points.size(); ++i)
       {
-        const auto  &w   = values[i];
-        const double rho = w[0];
+        const auto  &w    = values[i];
+        const double rho  = w[0];
         double       u[3] = {0., 0., 0.}, m2 = 0.;
         for (unsigned int d = 0; d < dim; ++d)
           {
             u[d] = w[1 + d] / rho;
             m2 += w[1 + d] * w[1 + d];
           }
-        const double e = (w[dim + 1] - 0.5 * m2 / rho) / rho;
+        const double e    = (w[dim + 1] - 0.5 * m2 / rho) / rho;
         double       x[3] = {0., 0., 0.};
         for (unsigned int d = 0; d < dim; ++d)
           x[d] = points[i][d];

@@ -27,9 +27,9 @@ namespace regolith::postprocess
     if (!out.is_open())
       return;
     out << step << ',' << time << ',' << dt << ',' << s.mass << ','
-        << s.momentum[0] << ',' << s.momentum[1] << ',' << s.momentum[2]
-        << ',' << s.energy << ',' << s.min_density << ',' << s.max_density
-        << ',' << s.min_pressure << ',' << s.max_pressure << std::endl;
+        << s.momentum[0] << ',' << s.momentum[1] << ',' << s.momentum[2] << ','
+        << s.energy << ',' << s.min_density << ',' << s.max_density << ','
+        << s.min_pressure << ',' << s.max_pressure << std::endl;
   }
 
   template class StatisticsFile<1>;

@@ -18,8 +18,7 @@ namespace regolith::problem
     std::string
     variable_names(const int dim)
     {
-      return std::string(dim == 1 ? "x" : (dim == 2 ? "x,y" : "x,y,z")) +
-             ",t";
+      return std::string(dim == 1 ? "x" : (dim == 2 ? "x,y" : "x,y,z")) + ",t";
     }
 
     std::map<std::string, double>
@@ -59,11 +58,12 @@ namespace regolith::problem
     const std::string        &default_pressure)
   {
     using dealii::Patterns::Anything;
-    prm.declare_entry("Constants",
-                      "",
-                      Anything(),
-                      "Constants usable in the expressions (pi is predefined), as "
-                      "'name=value, name=value'.");
+    prm.declare_entry(
+      "Constants",
+      "",
+      Anything(),
+      "Constants usable in the expressions (pi is predefined), as "
+      "'name=value, name=value'.");
     prm.declare_entry("Density",
                       default_density,
                       Anything(),
@@ -128,11 +128,10 @@ namespace regolith::problem
           // Keep muparser's own words, not deal.II's stack trace.
           std::ostringstream info;
           error.print_info(info);
-          throw InputError("Parameter <" + path + "/" + name +
-                           ">: cannot parse '" + prm.get(name) +
-                           "' as expression(s) of " + variables +
-                           ", pi and the Constants: " +
-                           dealii::Utilities::trim(info.str()));
+          throw InputError(
+            "Parameter <" + path + "/" + name + ">: cannot parse '" +
+            prm.get(name) + "' as expression(s) of " + variables +
+            ", pi and the Constants: " + dealii::Utilities::trim(info.str()));
         }
       return parser;
     };

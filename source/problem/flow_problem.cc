@@ -124,7 +124,7 @@ namespace regolith::problem
     for (const auto &item :
          dealii::Utilities::split_string_list(prm.get("Types"), ','))
       {
-        const auto pair = dealii::Utilities::split_string_list(item, ':');
+        const auto pair       = dealii::Utilities::split_string_list(item, ':');
         const unsigned int id = dealii::Utilities::string_to_int(pair[0]);
         check_input(id < 2 * dim,
                     "Boundary conditions/Types",
@@ -135,7 +135,8 @@ namespace regolith::problem
       }
     for (unsigned int d = 0; d < dim; ++d)
       {
-        const bool lo = requested.count(2 * d) && requested[2 * d] == "periodic";
+        const bool lo =
+          requested.count(2 * d) && requested[2 * d] == "periodic";
         const bool hi =
           requested.count(2 * d + 1) && requested[2 * d + 1] == "periodic";
         check_input(lo == hi,
@@ -152,7 +153,9 @@ namespace regolith::problem
       {
         prm.enter_subsection("Inflow");
         inflow = std::make_shared<ExpressionSolution<dim>>(
-          prm, "Boundary conditions/Inflow", geometry.lower);
+          prm,
+          "Boundary conditions/Inflow",
+          geometry.lower);
         prm.leave_subsection();
       }
     prm.leave_subsection();
@@ -164,7 +167,9 @@ namespace regolith::problem
       {
         prm.enter_subsection("Expressions");
         solution = std::make_shared<ExpressionSolution<dim>>(
-          prm, "Initial conditions/Expressions", geometry.lower);
+          prm,
+          "Initial conditions/Expressions",
+          geometry.lower);
         prm.leave_subsection();
       }
     else if (type == "isentropic vortex")
@@ -181,7 +186,8 @@ namespace regolith::problem
                     "the isentropic vortex needs Dimension = 2 or 3");
         prm.enter_subsection("Isentropic vortex");
         const auto c = parse_per_direction<dim>(
-          prm.get("Center"), "Initial conditions/Isentropic vortex/Center");
+          prm.get("Center"),
+          "Initial conditions/Isentropic vortex/Center");
         const auto u = parse_per_direction<dim>(
           prm.get("Background velocity"),
           "Initial conditions/Isentropic vortex/Background velocity");
@@ -197,14 +203,18 @@ namespace regolith::problem
             periods[d] =
               periodic[d] ? geometry.upper[d] - geometry.lower[d] : 0.;
           }
-        solution = std::make_shared<IsentropicVortex<dim>>(
-          ideal->gamma, strength, center, velocity, periods);
+        solution = std::make_shared<IsentropicVortex<dim>>(ideal->gamma,
+                                                           strength,
+                                                           center,
+                                                           velocity,
+                                                           periods);
       }
     else
       {
         prm.enter_subsection("Riemann problem");
         const std::string base = "Initial conditions/Riemann problem/";
-        const auto left  = parse_state(prm.get("Left state"), base + "Left state");
+        const auto        left =
+          parse_state(prm.get("Left state"), base + "Left state");
         const auto right =
           parse_state(prm.get("Right state"), base + "Right state");
         const unsigned int direction = prm.get_integer("Direction");
@@ -215,8 +225,11 @@ namespace regolith::problem
         prm.leave_subsection();
         try
           {
-            solution = std::make_shared<RiemannProblem<dim>>(
-              left, right, position, direction, *eos);
+            solution = std::make_shared<RiemannProblem<dim>>(left,
+                                                             right,
+                                                             position,
+                                                             direction,
+                                                             *eos);
           }
         catch (const InputError &error)
           {
@@ -247,8 +260,9 @@ namespace regolith::problem
                         "expressions with Is exact solution = true)");
             boundaries.types[id] = dg::BoundaryType::inflow;
             boundaries.inflow_states[id] =
-              std::make_shared<ConservedStateFunction<dim>>(
-                exact ? solution : inflow, eos);
+              std::make_shared<ConservedStateFunction<dim>>(exact ? solution :
+                                                                    inflow,
+                                                            eos);
           }
       }
   }

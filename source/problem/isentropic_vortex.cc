@@ -42,18 +42,18 @@ namespace regolith::problem
         if (periods[d] > 0.)
           r[d] -= periods[d] * std::floor(r[d] / periods[d] + 0.5);
       }
-    const double r2    = r[0] * r[0] + r[1] * r[1];
-    const double bump  = std::exp(0.5 * (1. - r2));
-    const double du    = strength / (2. * PI) * bump;
-    const double T     = 1. - (gamma - 1.) * strength * strength /
+    const double r2   = r[0] * r[0] + r[1] * r[1];
+    const double bump = std::exp(0.5 * (1. - r2));
+    const double du   = strength / (2. * PI) * bump;
+    const double T    = 1. - (gamma - 1.) * strength * strength /
                             (8. * gamma * PI * PI) * bump * bump;
 
     PrimitiveState<dim> s;
-    s.density     = std::pow(T, 1. / (gamma - 1.));
-    s.velocity    = background_velocity;
+    s.density  = std::pow(T, 1. / (gamma - 1.));
+    s.velocity = background_velocity;
     s.velocity[0] -= du * r[1];
     s.velocity[1] += du * r[0];
-    s.pressure    = s.density * T;
+    s.pressure = s.density * T;
     return s;
   }
 

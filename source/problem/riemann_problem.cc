@@ -30,7 +30,7 @@ namespace regolith::problem
   template <int dim>
   RiemannProblem<dim>::RiemannProblem(const physics::PrimitiveState1D &left,
                                       const physics::PrimitiveState1D &right,
-                                      const double                position,
+                                      const double                     position,
                                       const unsigned int          direction,
                                       const eos::EquationOfState &eos)
     : left(left)

@@ -18,8 +18,7 @@ namespace regolith
 #endif
 
   /// The vectorized number type the matrix-free operators work on.
-  using VectorizedNumber =
-    dealii::VectorizedArray<double, REGOLITH_SIMD_LANES>;
+  using VectorizedNumber = dealii::VectorizedArray<double, REGOLITH_SIMD_LANES>;
 
   /// Number of SIMD lanes of VectorizedNumber.
   constexpr unsigned int n_simd_lanes = VectorizedNumber::size();

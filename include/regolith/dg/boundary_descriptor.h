@@ -34,8 +34,7 @@ namespace regolith::dg
   struct BoundaryDescriptor
   {
     std::map<dealii::types::boundary_id, BoundaryType> types;
-    std::map<dealii::types::boundary_id,
-             std::shared_ptr<dealii::Function<dim>>>
+    std::map<dealii::types::boundary_id, std::shared_ptr<dealii::Function<dim>>>
       inflow_states;
 
     BoundaryType

@@ -6,11 +6,8 @@
 #include <deal.II/base/point.h>
 
 #include <deal.II/dofs/dof_handler.h>
-
 #include <deal.II/fe/mapping.h>
-
 #include <deal.II/lac/la_parallel_vector.h>
-
 #include <deal.II/matrix_free/matrix_free.h>
 
 #include <regolith/base/number_types.h>
@@ -29,20 +26,20 @@ namespace regolith::dg
   template <int dim>
   struct SolutionIntegrals
   {
-    double                 mass = 0.;
-    std::array<double, 3>  momentum{{0., 0., 0.}};
-    double                 energy      = 0.;
-    double                 min_density = 0., max_density = 0.;
-    double                 min_pressure = 0., max_pressure = 0.;
+    double                mass = 0.;
+    std::array<double, 3> momentum{{0., 0., 0.}};
+    double                energy      = 0.;
+    double                min_density = 0., max_density = 0.;
+    double                min_pressure = 0., max_pressure = 0.;
   };
 
   /// First inadmissible quadrature-point state found, if any.
   template <int dim>
   struct AdmissibilityReport
   {
-    bool              admissible = true;
+    bool               admissible = true;
     dealii::Point<dim> position;
-    double            density = 0., internal_energy = 0.;
+    double             density = 0., internal_energy = 0.;
   };
 
   /// What the operator needs beyond the mesh: EOS, flux, boundaries.
@@ -50,7 +47,7 @@ namespace regolith::dg
   struct OperatorSettings
   {
     std::shared_ptr<const eos::EquationOfState> eos;
-    physics::NumericalFlux flux = physics::NumericalFlux::hllc;
+    physics::NumericalFlux  flux = physics::NumericalFlux::hllc;
     BoundaryDescriptor<dim> boundaries;
   };
 
@@ -72,7 +69,7 @@ namespace regolith::dg
 
     /// Sets up MatrixFree on a DG DoFHandler (dim + 2 components).
     virtual void
-    reinit(const dealii::Mapping<dim> &mapping,
+    reinit(const dealii::Mapping<dim>    &mapping,
            const dealii::DoFHandler<dim> &dof_handler) = 0;
 
     virtual void
@@ -94,8 +91,8 @@ namespace regolith::dg
      * check of every quadrature-point state.
      */
     virtual double
-    compute_time_step(const VectorType          &solution,
-                      double                     courant,
+    compute_time_step(const VectorType         &solution,
+                      double                    courant,
                       AdmissibilityReport<dim> &report) const = 0;
 
     virtual SolutionIntegrals<dim>
@@ -114,8 +111,10 @@ namespace regolith::dg
   std::unique_ptr<DGOperatorBase<dim>>
   make_dg_operator(const OperatorSettings<dim> &settings);
 
-  /// Builds the operator of a degree chosen at run time, 0..REGOLITH_MAX_DEGREE.
+  /// Builds the operator of a degree chosen at run time,
+  /// 0..REGOLITH_MAX_DEGREE.
   template <int dim>
   std::unique_ptr<DGOperatorBase<dim>>
-  create_dg_operator(unsigned int degree, const OperatorSettings<dim> &settings);
+  create_dg_operator(unsigned int                 degree,
+                     const OperatorSettings<dim> &settings);
 } // namespace regolith::dg

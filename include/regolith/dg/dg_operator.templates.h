@@ -7,7 +7,6 @@
 #include <deal.II/base/quadrature_lib.h>
 
 #include <deal.II/lac/affine_constraints.h>
-
 #include <deal.II/matrix_free/fe_evaluation.h>
 #include <deal.II/matrix_free/operators.h>
 
@@ -33,7 +32,7 @@ namespace regolith::dg
   class DGOperator : public DGOperatorBase<dim>
   {
   public:
-    static constexpr int fe_degree = k;
+    static constexpr int fe_degree    = k;
     using State                       = physics::ConservedState<dim>;
     static constexpr int n_components = State::n_components;
     static constexpr int n_q_1d       = k + 2;
@@ -41,10 +40,10 @@ namespace regolith::dg
     using MatrixFreeType = typename DGOperatorBase<dim>::MatrixFreeType;
     using CellEvaluation =
       dealii::FEEvaluation<dim, k, n_q_1d, n_components, double, Number>;
-    using FaceEvaluation = dealii::
-      FEFaceEvaluation<dim, k, n_q_1d, n_components, double, Number>;
-    using MassEvaluation = dealii::
-      FEEvaluation<dim, k, k + 1, n_components, double, Number>;
+    using FaceEvaluation =
+      dealii::FEFaceEvaluation<dim, k, n_q_1d, n_components, double, Number>;
+    using MassEvaluation =
+      dealii::FEEvaluation<dim, k, k + 1, n_components, double, Number>;
     using StateTensor = dealii::Tensor<1, n_components, Number>;
 
     explicit DGOperator(const OperatorSettings<dim> &settings);
@@ -112,18 +111,18 @@ namespace regolith::dg
      * points of @p values, with one EOS call for the batch.
      */
     void
-    evaluate_closure(const unsigned int  n,
-                     const StateTensor  *values,
-                     Number             *pressure,
-                     Number             *sound_speed) const;
+    evaluate_closure(const unsigned int n,
+                     const StateTensor *values,
+                     Number            *pressure,
+                     Number            *sound_speed) const;
 
     /// The exterior state on a non-periodic boundary face point.
     StateTensor
-    boundary_state(BoundaryType                             type,
-                   dealii::types::boundary_id               id,
-                   const StateTensor                       &w_m,
-                   const dealii::Tensor<1, dim, Number>    &normal,
-                   const dealii::Point<dim, Number>        &point) const;
+    boundary_state(BoundaryType                          type,
+                   dealii::types::boundary_id            id,
+                   const StateTensor                    &w_m,
+                   const dealii::Tensor<1, dim, Number> &normal,
+                   const dealii::Point<dim, Number>     &point) const;
 
     OperatorSettings<dim> settings;
     MatrixFreeType        matrix_free;
@@ -132,7 +131,7 @@ namespace regolith::dg
     // Scratch space per batch, sized once in reinit(): no allocation in the
     // loops. The loops run without threads (MPI parallelism only).
     mutable dealii::AlignedVector<StateTensor> values_m, values_p;
-    mutable dealii::AlignedVector<Number> rho, e, p_m, p_p, c_m, c_p;
+    mutable dealii::AlignedVector<Number>      rho, e, p_m, p_p, c_m, c_p;
   };
 
 
@@ -147,14 +146,13 @@ namespace regolith::dg
   template <int dim, int k>
   void
   DGOperator<dim, k>::reinit(const dealii::Mapping<dim>    &mapping,
-                                  const dealii::DoFHandler<dim> &dof_handler)
+                             const dealii::DoFHandler<dim> &dof_handler)
   {
     using namespace dealii;
     typename MatrixFreeType::AdditionalData data;
     data.tasks_parallel_scheme = MatrixFreeType::AdditionalData::none;
-    data.mapping_update_flags =
-      update_gradients | update_JxW_values | update_quadrature_points |
-      update_values;
+    data.mapping_update_flags  = update_gradients | update_JxW_values |
+                                update_quadrature_points | update_values;
     data.mapping_update_flags_inner_faces =
       update_JxW_values | update_quadrature_points | update_normal_vectors |
       update_values;
@@ -192,17 +190,20 @@ namespace regolith::dg
   template <int dim, int k>
   void
   DGOperator<dim, k>::evaluate_closure(const unsigned int n,
-                                            const StateTensor *values,
-                                            Number            *pressure,
-                                            Number            *sound_speed) const
+                                       const StateTensor *values,
+                                       Number            *pressure,
+                                       Number            *sound_speed) const
   {
     for (unsigned int q = 0; q < n; ++q)
       {
         rho[q] = values[q][State::density];
         e[q]   = physics::specific_internal_energy<dim>(values[q]);
       }
-    settings.eos->pressure_and_sound_speed(
-      n, rho.data(), e.data(), pressure, sound_speed);
+    settings.eos->pressure_and_sound_speed(n,
+                                           rho.data(),
+                                           e.data(),
+                                           pressure,
+                                           sound_speed);
   }
 
 
@@ -210,8 +211,8 @@ namespace regolith::dg
   template <int dim, int k>
   void
   DGOperator<dim, k>::apply(const double      time,
-                                 const VectorType &src,
-                                 VectorType       &dst) const
+                            const VectorType &src,
+                            VectorType       &dst) const
   {
     evaluation_time = time;
     matrix_free.loop(&DGOperator::local_apply_cell,
@@ -234,9 +235,9 @@ namespace regolith::dg
   template <int dim, int k>
   void
   DGOperator<dim, k>::local_apply_cell(const MatrixFreeType &,
-                                            VectorType       &dst,
-                                            const VectorType &src,
-                                            const CellRange  &cell_range) const
+                                       VectorType       &dst,
+                                       const VectorType &src,
+                                       const CellRange  &cell_range) const
   {
     CellEvaluation phi(matrix_free);
     for (unsigned int cell = cell_range.first; cell < cell_range.second; ++cell)
@@ -248,8 +249,7 @@ namespace regolith::dg
           values_m[q] = phi.get_value(q);
         evaluate_closure(n_q, values_m.data(), p_m.data(), c_m.data());
         for (unsigned int q = 0; q < n_q; ++q)
-          phi.submit_gradient(physics::euler_flux<dim>(values_m[q], p_m[q]),
-                              q);
+          phi.submit_gradient(physics::euler_flux<dim>(values_m[q], p_m[q]), q);
         phi.integrate_scatter(dealii::EvaluationFlags::gradients, dst);
       }
   }
@@ -259,9 +259,9 @@ namespace regolith::dg
   template <int dim, int k>
   void
   DGOperator<dim, k>::local_apply_face(const MatrixFreeType &,
-                                            VectorType       &dst,
-                                            const VectorType &src,
-                                            const CellRange  &face_range) const
+                                       VectorType       &dst,
+                                       const VectorType &src,
+                                       const CellRange  &face_range) const
   {
     FaceEvaluation phi_m(matrix_free, true);
     FaceEvaluation phi_p(matrix_free, false);
@@ -353,9 +353,9 @@ namespace regolith::dg
       {
         phi.reinit(face);
         phi.gather_evaluate(src, dealii::EvaluationFlags::values);
-        const auto id   = matrix_free.get_boundary_id(face);
-        const auto type = settings.boundaries.type(id);
-        const unsigned int n_q = phi.n_q_points;
+        const auto         id   = matrix_free.get_boundary_id(face);
+        const auto         type = settings.boundaries.type(id);
+        const unsigned int n_q  = phi.n_q_points;
         if (type == BoundaryType::inflow)
           settings.boundaries.inflow_states.at(id)->set_time(evaluation_time);
 
@@ -420,7 +420,7 @@ namespace regolith::dg
   template <int dim, int k>
   void
   DGOperator<dim, k>::project(const dealii::Function<dim> &function,
-                                   VectorType                  &dst) const
+                              VectorType                  &dst) const
   {
     MassEvaluation phi(matrix_free, 0, 1);
     dealii::MatrixFreeOperators::
@@ -456,10 +456,9 @@ namespace regolith::dg
 
   template <int dim, int k>
   double
-  DGOperator<dim, k>::compute_time_step(
-    const VectorType         &solution,
-    const double              courant,
-    AdmissibilityReport<dim> &report) const
+  DGOperator<dim, k>::compute_time_step(const VectorType         &solution,
+                                        const double              courant,
+                                        AdmissibilityReport<dim> &report) const
   {
     CellEvaluation phi(matrix_free);
     double         max_rate = 0.;
@@ -477,9 +476,9 @@ namespace regolith::dg
           matrix_free.n_active_entries_per_cell_batch(cell);
         for (unsigned int q = 0; q < n_q; ++q)
           {
-            const auto   u     = physics::velocity<dim>(values_m[q]);
-            const auto   inv_j = phi.inverse_jacobian(q);
-            Number       rate  = Number();
+            const auto u     = physics::velocity<dim>(values_m[q]);
+            const auto inv_j = phi.inverse_jacobian(q);
+            Number     rate  = Number();
             for (unsigned int d = 0; d < dim; ++d)
               {
                 Number u_ref = Number(), row_norm = Number();
@@ -492,11 +491,12 @@ namespace regolith::dg
               }
             for (unsigned int v = 0; v < n_lanes; ++v)
               {
-                max_rate = std::max(max_rate, rate[v]);
+                max_rate             = std::max(max_rate, rate[v]);
                 const double density = values_m[q][0][v];
                 const double energy  = e[q][v];
-                const bool   good = settings.eos->is_admissible(density, energy) &&
-                                  std::isfinite(rate[v]);
+                const bool   good =
+                  settings.eos->is_admissible(density, energy) &&
+                  std::isfinite(rate[v]);
                 if (!good && report.admissible)
                   {
                     report.admissible = false;
@@ -510,7 +510,8 @@ namespace regolith::dg
           }
       }
     max_rate = dealii::Utilities::MPI::max(
-      max_rate, matrix_free.get_dof_handler().get_communicator());
+      max_rate,
+      matrix_free.get_dof_handler().get_communicator());
     const double dt = courant / ((2. * fe_degree + 1.) * max_rate);
     return std::isfinite(dt) ? dt : 0.;
   }
@@ -523,10 +524,10 @@ namespace regolith::dg
   {
     CellEvaluation phi(matrix_free);
     double         sums[n_components] = {};
-    double         min_rho = std::numeric_limits<double>::max(),
-           max_rho         = -std::numeric_limits<double>::max(),
-           min_p           = std::numeric_limits<double>::max(),
-           max_p           = -std::numeric_limits<double>::max();
+    double         min_rho            = std::numeric_limits<double>::max(),
+           max_rho                    = -std::numeric_limits<double>::max(),
+           min_p                      = std::numeric_limits<double>::max(),
+           max_p                      = -std::numeric_limits<double>::max();
     for (unsigned int cell = 0; cell < matrix_free.n_cell_batches(); ++cell)
       {
         phi.reinit(cell);

@@ -23,7 +23,7 @@ namespace regolith::drivers
     unsigned int       n_steps = 0, n_rk_stages = 0;
     double             final_time = 0., wall_time = 0., time_stepping_time = 0.;
     double             throughput = 0.;
-    double             mass_change = 0., momentum_change = 0., energy_change = 0.;
+    double mass_change = 0., momentum_change = 0., energy_change = 0.;
     std::optional<postprocess::ErrorNorms> errors;
   };
 

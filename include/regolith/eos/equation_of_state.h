@@ -43,7 +43,8 @@ namespace regolith::eos
                              VectorizedNumber       *p,
                              VectorizedNumber       *c) const = 0;
 
-    /// Specific internal energy e (J/kg) from rho and p: the inverse of p(rho, e).
+    /// Specific internal energy e (J/kg) from rho and p: the inverse of p(rho,
+    /// e).
     virtual void
     internal_energy(unsigned int  n,
                     const double *rho,

@@ -36,7 +36,7 @@ namespace regolith::mesh
      * with the given directions periodic.
      */
     std::unique_ptr<dealii::parallel::TriangulationBase<dim>>
-    create_triangulation(MPI_Comm                      comm,
+    create_triangulation(MPI_Comm                     comm,
                          const std::array<bool, dim> &periodic) const;
 
     dealii::Point<dim>        lower, upper;

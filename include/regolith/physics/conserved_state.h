@@ -23,10 +23,10 @@ namespace regolith::physics
   {
     static_assert(n_components_ >= dim + 2, "need at least rho, rho u, rho E");
 
-    static constexpr unsigned int n_components     = n_components_;
-    static constexpr unsigned int density          = 0;
-    static constexpr unsigned int first_momentum   = 1;
-    static constexpr unsigned int energy           = dim + 1;
+    static constexpr unsigned int n_components      = n_components_;
+    static constexpr unsigned int density           = 0;
+    static constexpr unsigned int first_momentum    = 1;
+    static constexpr unsigned int energy            = dim + 1;
     static constexpr unsigned int first_transported = dim + 2;
   };
 

@@ -43,8 +43,8 @@ namespace regolith::physics
   {
     using std::abs;
     using std::max;
-    const Number u_m = velocity<dim>(w_m) * normal;
-    const Number u_p = velocity<dim>(w_p) * normal;
+    const Number u_m    = velocity<dim>(w_m) * normal;
+    const Number u_p    = velocity<dim>(w_p) * normal;
     const Number lambda = max(abs(u_m) + c_m, abs(u_p) + c_p);
 
     return Number(0.5) * (euler_normal_flux<dim>(w_m, p_m, normal) +
@@ -73,7 +73,8 @@ namespace regolith::physics
     for (unsigned int d = 0; d < dim; ++d)
       w_star[1 + d] = factor * (w[1 + d] + w[0] * (s_star - u_n) * normal[d]);
     w_star[dim + 1] =
-      factor * (w[dim + 1] + (s_star - u_n) * (w[0] * s_star + p / (s_k - u_n)));
+      factor *
+      (w[dim + 1] + (s_star - u_n) * (w[0] * s_star + p / (s_k - u_n)));
     for (unsigned int k = dim + 2; k < n_comp; ++k)
       w_star[k] = w[k] * factor;
     return w_star;
@@ -115,14 +116,14 @@ namespace regolith::physics
     const auto f_m = euler_normal_flux<dim>(w_m, p_m, normal);
     const auto f_p = euler_normal_flux<dim>(w_p, p_p, normal);
     const auto f_star_m =
-      f_m + s_m * (hllc_star_state<dim>(w_m, p_m, u_m, s_m, s_star, normal) -
-                   w_m);
+      f_m +
+      s_m * (hllc_star_state<dim>(w_m, p_m, u_m, s_m, s_star, normal) - w_m);
     const auto f_star_p =
-      f_p + s_p * (hllc_star_state<dim>(w_p, p_p, u_p, s_p, s_star, normal) -
-                   w_p);
+      f_p +
+      s_p * (hllc_star_state<dim>(w_p, p_p, u_p, s_p, s_star, normal) - w_p);
 
     // Pick the region containing x/t = 0, lane by lane.
-    const Number zero(0.);
+    const Number                      zero(0.);
     dealii::Tensor<1, n_comp, Number> flux;
     for (unsigned int k = 0; k < n_comp; ++k)
       {
@@ -133,9 +134,15 @@ namespace regolith::physics
                                                                f_p[k]);
         const Number left_of_contact =
           compare_and_apply_mask<SIMDComparison::greater_than_or_equal>(
-            s_m, zero, f_m[k], f_star_m[k]);
+            s_m,
+            zero,
+            f_m[k],
+            f_star_m[k]);
         flux[k] = compare_and_apply_mask<SIMDComparison::greater_than_or_equal>(
-          s_star, zero, left_of_contact, right_of_contact);
+          s_star,
+          zero,
+          left_of_contact,
+          right_of_contact);
       }
     return flux;
   }

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <deal.II/dofs/dof_handler.h>
-
 #include <deal.II/fe/mapping.h>
 
 #include <regolith/dg/dg_operator.h>
@@ -16,7 +15,7 @@ namespace regolith::postprocess
   /// L1, L2 and Linf norms of the error of density, velocity and pressure.
   struct ErrorNorms
   {
-    static constexpr unsigned int n_variables = 3;
+    static constexpr unsigned int n_variables        = 3;
     static constexpr const char  *names[n_variables] = {"density",
                                                         "velocity",
                                                         "pressure"};
@@ -31,10 +30,10 @@ namespace regolith::postprocess
    */
   template <int dim>
   ErrorNorms
-  compute_error_norms(const dealii::Mapping<dim>                  &mapping,
-                      const dealii::DoFHandler<dim>               &dof_handler,
-                      const dg::VectorType                        &solution,
-                      const problem::PrimitiveSolution<dim>       &exact,
-                      const eos::EquationOfState                  &eos,
-                      double                                       time);
+  compute_error_norms(const dealii::Mapping<dim>            &mapping,
+                      const dealii::DoFHandler<dim>         &dof_handler,
+                      const dg::VectorType                  &solution,
+                      const problem::PrimitiveSolution<dim> &exact,
+                      const eos::EquationOfState            &eos,
+                      double                                 time);
 } // namespace regolith::postprocess

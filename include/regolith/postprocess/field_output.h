@@ -3,7 +3,6 @@
 #pragma once
 
 #include <deal.II/dofs/dof_handler.h>
-
 #include <deal.II/fe/mapping.h>
 
 #include <regolith/dg/dg_operator.h>

@@ -7,7 +7,6 @@
 #include <deal.II/base/point.h>
 
 #include <deal.II/dofs/dof_handler.h>
-
 #include <deal.II/fe/mapping.h>
 
 #include <regolith/dg/dg_operator.h>

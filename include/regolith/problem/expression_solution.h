@@ -21,7 +21,8 @@ namespace regolith::problem
   class ExpressionSolution : public PrimitiveSolution<dim>
   {
   public:
-    /// Declares Constants, Density, Velocity, Pressure in the current subsection.
+    /// Declares Constants, Density, Velocity, Pressure in the current
+    /// subsection.
     static void
     declare_parameters(dealii::ParameterHandler &prm,
                        const std::string        &default_density  = "1",
@@ -47,7 +48,7 @@ namespace regolith::problem
     }
 
   private:
-    bool exact = false;
+    bool                                         exact = false;
     std::unique_ptr<dealii::FunctionParser<dim>> density, velocity, pressure;
   };
 } // namespace regolith::problem

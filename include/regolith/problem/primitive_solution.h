@@ -65,7 +65,8 @@ namespace regolith::problem
     {}
 
     double
-    value(const dealii::Point<dim> &x, const unsigned int component) const override
+    value(const dealii::Point<dim> &x,
+          const unsigned int        component) const override
     {
       dealii::Vector<double> w(dim + 2);
       vector_value(x, w);
@@ -77,8 +78,8 @@ namespace regolith::problem
                  dealii::Vector<double>   &w) const override
     {
       const PrimitiveState<dim> s = primitive->value(x, this->get_time());
-      const double e = eos->internal_energy(s.density, s.pressure);
-      w[0]           = s.density;
+      const double              e = eos->internal_energy(s.density, s.pressure);
+      w[0]                        = s.density;
       for (unsigned int d = 0; d < dim; ++d)
         w[1 + d] = s.density * s.velocity[d];
       w[dim + 1] = s.density * (e + 0.5 * s.velocity.norm_square());

@@ -42,9 +42,9 @@ namespace regolith::problem
     }
 
   private:
-    physics::PrimitiveState1D                     left, right;
-    double                                        position;
-    unsigned int                                  direction;
+    physics::PrimitiveState1D                    left, right;
+    double                                       position;
+    unsigned int                                 direction;
     std::unique_ptr<physics::ExactRiemannSolver> solver;
   };
 
