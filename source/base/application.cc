@@ -111,7 +111,8 @@ namespace
     std::string where;
     for (const auto &name : path)
       where += (where.empty() ? "" : "/") + name;
-    return where.empty() ? " (at the top level)" : " (in subsection " + where + ")";
+    return where.empty() ? " (at the top level)" :
+                           " (in subsection " + where + ")";
   }
 
   /// Applies "Section/Sub/Name=value".
@@ -122,8 +123,10 @@ namespace
     check_input(equal != std::string::npos,
                 "--set " + assignment,
                 "expected \"Section/Name=value\"");
-    const std::string path  = dealii::Utilities::trim(assignment.substr(0, equal));
-    const std::string value = dealii::Utilities::trim(assignment.substr(equal + 1));
+    const std::string path =
+      dealii::Utilities::trim(assignment.substr(0, equal));
+    const std::string value =
+      dealii::Utilities::trim(assignment.substr(equal + 1));
     const auto parts = dealii::Utilities::split_string_list(path, '/');
     for (unsigned int i = 0; i + 1 < parts.size(); ++i)
       prm.enter_subsection(parts[i]);
@@ -166,7 +169,8 @@ namespace
 int
 regolith::run_application(const std::vector<std::string> &arguments)
 {
-  const bool root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+  const bool root =
+    dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
   std::string file_name = "<command line>";
 
   try
@@ -175,7 +179,7 @@ regolith::run_application(const std::vector<std::string> &arguments)
       std::string              prm_file;
       unsigned int             study_levels     = 0;
       bool                     print_parameters = false;
-      const unsigned int argc = arguments.size();
+      const unsigned int       argc             = arguments.size();
       for (unsigned int i = 0; i < argc; ++i)
         {
           const std::string arg = arguments[i];
