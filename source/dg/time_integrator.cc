@@ -77,17 +77,22 @@ namespace regolith::dg
         // Shu & Osher (1988), eq. 2.18:
         // w1 = w + dt L(w); w2 = 3/4 w + 1/4 (w1 + dt L(w1));
         // w  = 1/3 w + 2/3 (w2 + dt L(w2)).
+        // Each stage is a convex combination of forward-Euler steps, so
+        // the limiter after each keeps the update admissible.
         op.apply(time, solution, stage_rate);
         stage_state = solution;
         stage_state.add(dt, stage_rate);
+        op.limit(stage_state);
 
         op.apply(time + dt, stage_state, stage_rate);
         stage_state.add(dt, stage_rate);
         stage_state.sadd(0.25, 0.75, solution);
+        op.limit(stage_state);
 
         op.apply(time + 0.5 * dt, stage_state, stage_rate);
         stage_state.add(dt, stage_rate);
         solution.sadd(1. / 3., 2. / 3., stage_state);
+        op.limit(solution);
         return;
       }
 
@@ -101,9 +106,11 @@ namespace regolith::dg
           {
             stage_state = solution;
             stage_state.add(a[i] * dt, stage_rate);
+            op.limit(stage_state);
           }
         solution.add(b[i] * dt, stage_rate);
       }
+    op.limit(solution);
   }
 
   template class TimeIntegrator<1>;

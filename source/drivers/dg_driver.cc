@@ -45,6 +45,8 @@ namespace regolith::drivers
                       "Flux on cell faces; both use the EOS's sound speed.");
     prm.leave_subsection();
 
+    dg::LimiterSettings::declare_parameters(prm);
+
     prm.enter_subsection("Time stepping");
     prm.declare_entry("Scheme",
                       "low storage RK54",
@@ -149,6 +151,8 @@ namespace regolith::drivers
     flux   = physics::parse_numerical_flux(prm.get("Numerical flux"));
     prm.leave_subsection();
 
+    limiter.parse_parameters(prm);
+
     prm.enter_subsection("Time stepping");
     scheme    = dg::parse_time_stepping_scheme(prm.get("Scheme"));
     courant   = prm.get_double("Courant number");
@@ -212,6 +216,7 @@ namespace regolith::drivers
     settings.eos        = eos;
     settings.flux       = flux;
     settings.boundaries = problem.boundaries;
+    settings.limiter    = limiter;
     const auto op       = dg::create_dg_operator<dim>(degree, settings);
     op->reinit(mapping, dof_handler);
 
@@ -235,6 +240,7 @@ namespace regolith::drivers
 
     problem::ConservedStateFunction<dim> initial(problem.solution, eos, 0.);
     op->project(initial, solution);
+    op->limit(solution);
 
     std::unique_ptr<postprocess::FieldOutput<dim>>    fields;
     std::unique_ptr<postprocess::StatisticsFile<dim>> statistics;
@@ -257,7 +263,7 @@ namespace regolith::drivers
                              const double                      t,
                              const dg::SolutionIntegrals<dim> &s) {
       if (fields)
-        fields->write(mapping, dof_handler, w, t);
+        fields->write(mapping, dof_handler, w, t, &op->blending_factors());
       if (write_files && line_probe.enabled())
         {
           std::ostringstream name;
@@ -290,7 +296,11 @@ namespace regolith::drivers
           {
             // Stop after writing the last good state.
             if (fields && step > 0)
-              fields->write(mapping, dof_handler, last_good, time - dt);
+              fields->write(mapping,
+                            dof_handler,
+                            last_good,
+                            time - dt,
+                            &op->blending_factors());
             throw UnphysicalStateError(
               describe_inadmissible_state(admissible, comm, step, time));
           }

@@ -24,7 +24,7 @@ namespace regolith::postprocess
                           const dealii::DoFHandler<dim> &dof_handler,
                           const dg::VectorType          &solution,
                           const double                   time,
-                          const std::string             &name)
+                          const dealii::Vector<float>   *blending_factors)
   {
     using namespace dealii;
     const MPI_Comm     comm   = dof_handler.get_communicator();
@@ -43,13 +43,17 @@ namespace regolith::postprocess
     Vector<float> rank(dof_handler.get_triangulation().n_active_cells());
     rank = static_cast<float>(Utilities::MPI::this_mpi_process(comm));
     data_out.add_data_vector(rank, "mpi_rank", DataOut<dim>::type_cell_data);
+    if (blending_factors)
+      data_out.add_data_vector(*blending_factors,
+                               "blending_factor",
+                               DataOut<dim>::type_cell_data);
 
     data_out.build_patches(mapping,
                            std::max(1u, degree),
                            DataOut<dim>::curved_inner_cells);
     const std::string pvtu =
       data_out.write_vtu_with_pvtu_record(directory + "/",
-                                          name,
+                                          "solution",
                                           records.size(),
                                           comm,
                                           4);
@@ -57,7 +61,7 @@ namespace regolith::postprocess
 
     if (Utilities::MPI::this_mpi_process(comm) == 0)
       {
-        std::ofstream pvd(directory + "/" + name + ".pvd");
+        std::ofstream pvd(directory + "/solution.pvd");
         DataOutBase::write_pvd_record(pvd, records);
       }
   }

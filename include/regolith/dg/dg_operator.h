@@ -8,10 +8,12 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/la_parallel_vector.h>
+#include <deal.II/lac/vector.h>
 #include <deal.II/matrix_free/matrix_free.h>
 
 #include <regolith/base/number_types.h>
 #include <regolith/dg/boundary_descriptor.h>
+#include <regolith/dg/limiter_settings.h>
 #include <regolith/eos/equation_of_state.h>
 #include <regolith/physics/numerical_flux.h>
 
@@ -49,6 +51,7 @@ namespace regolith::dg
     std::shared_ptr<const eos::EquationOfState> eos;
     physics::NumericalFlux  flux = physics::NumericalFlux::hllc;
     BoundaryDescriptor<dim> boundaries;
+    LimiterSettings         limiter;
   };
 
 
@@ -97,6 +100,17 @@ namespace regolith::dg
 
     virtual SolutionIntegrals<dim>
     compute_integrals(const VectorType &solution) const = 0;
+
+    /**
+     * Shock-capturing blend and positivity limiter (LimiterSettings), in
+     * place; each cell's mean is unchanged. Does nothing if both are off.
+     */
+    virtual void
+    limit(VectorType &solution) const = 0;
+
+    /// Blending factor alpha per active cell from the last limit().
+    virtual const dealii::Vector<float> &
+    blending_factors() const = 0;
 
     virtual const MatrixFreeType &
     get_matrix_free() const = 0;

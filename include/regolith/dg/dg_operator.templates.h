@@ -7,6 +7,7 @@
 #include <deal.II/base/quadrature_lib.h>
 
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/matrix_free/fe_evaluation.h>
 #include <deal.II/matrix_free/operators.h>
 
@@ -70,6 +71,15 @@ namespace regolith::dg
     SolutionIntegrals<dim>
     compute_integrals(const VectorType &solution) const override;
 
+    void
+    limit(VectorType &solution) const override;
+
+    const dealii::Vector<float> &
+    blending_factors() const override
+    {
+      return blending;
+    }
+
     const MatrixFreeType &
     get_matrix_free() const override
     {
@@ -132,6 +142,16 @@ namespace regolith::dg
     // loops. The loops run without threads (MPI parallelism only).
     mutable dealii::AlignedVector<StateTensor> values_m, values_p;
     mutable dealii::AlignedVector<Number>      rho, e, p_m, p_p, c_m, c_p;
+
+    // Limiter data (dg_limiter.templates.h): the inverse Vandermonde matrix
+    // of the Legendre modes at the nodes, each mode's degree, scratch.
+    dealii::FullMatrix<double>    inverse_vandermonde;
+    std::vector<unsigned int>     mode_degree;
+    mutable std::vector<double>   node_rho, node_e, node_p, node_c, modes;
+    mutable dealii::Vector<float> blending;
+
+    void
+    setup_limiter();
   };
 
 
@@ -174,6 +194,7 @@ namespace regolith::dg
       v->resize(n_q_max);
     for (auto *v : {&rho, &e, &p_m, &p_p, &c_m, &c_p})
       v->resize(n_q_max);
+    setup_limiter();
   }
 
 

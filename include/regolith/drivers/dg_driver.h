@@ -72,6 +72,7 @@ namespace regolith::drivers
 
     unsigned int             degree;
     physics::NumericalFlux   flux;
+    dg::LimiterSettings      limiter;
     dg::TimeSteppingScheme   scheme;
     double                   courant, end_time;
     unsigned int             max_steps;

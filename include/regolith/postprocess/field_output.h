@@ -26,13 +26,14 @@ namespace regolith::postprocess
     FieldOutput(const std::string                          &directory,
                 std::shared_ptr<const eos::EquationOfState> eos);
 
-    /// Writes the fields at @p time under @p name (e.g. "solution").
+    /// Writes the fields at @p time; the shock-capturing blending factor
+    /// of each cell is added as cell data if given.
     void
     write(const dealii::Mapping<dim>    &mapping,
           const dealii::DoFHandler<dim> &dof_handler,
           const dg::VectorType          &solution,
           double                         time,
-          const std::string             &name = "solution");
+          const dealii::Vector<float>   *blending_factors = nullptr);
 
     unsigned int
     n_outputs() const

@@ -1,0 +1,224 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#pragma once
+
+#include <deal.II/base/polynomial.h>
+
+#include <regolith/dg/dg_operator.templates.h>
+
+#include <array>
+#include <cmath>
+
+namespace regolith::dg
+{
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::setup_limiter()
+  {
+    const auto &dof_handler = matrix_free.get_dof_handler();
+    blending.reinit(dof_handler.get_triangulation().n_active_cells());
+    const unsigned int n = dealii::Utilities::pow(k + 1, dim);
+    for (auto *v : {&node_rho, &node_e, &node_p, &node_c, &modes})
+      v->resize(n);
+    if (k == 0)
+      return;
+
+    // V_ij = prod_d L_{j_d}(x_i,d): Legendre modes on [0,1] at the nodes
+    // (the support points of FE_DGQ, in its lexicographic order).
+    const auto &points =
+      dof_handler.get_fe().base_element(0).get_unit_support_points();
+    std::vector<dealii::Polynomials::Polynomial<double>> legendre;
+    for (unsigned int j = 0; j <= k; ++j)
+      legendre.push_back(dealii::Polynomials::Legendre(j));
+    dealii::FullMatrix<double> vandermonde(n, n);
+    mode_degree.assign(n, 0);
+    for (unsigned int j = 0; j < n; ++j)
+      {
+        unsigned int                  index = j;
+        std::array<unsigned int, dim> jd;
+        for (unsigned int d = 0; d < dim; ++d, index /= (k + 1))
+          {
+            jd[d]          = index % (k + 1);
+            mode_degree[j] = std::max(mode_degree[j], jd[d]);
+          }
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            double value = 1.;
+            for (unsigned int d = 0; d < dim; ++d)
+              value *= legendre[jd[d]].value(2. * points[i][d] - 1.);
+            vandermonde(i, j) = value;
+          }
+      }
+    inverse_vandermonde.reinit(n, n);
+    inverse_vandermonde.invert(vandermonde);
+  }
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::limit(VectorType &solution) const
+  {
+    const LimiterSettings &limiter = settings.limiter;
+    if (!limiter.positivity && !(limiter.shock_capturing && k > 0))
+      return;
+
+    MassEvaluation     phi(matrix_free, 0, 1);
+    CellEvaluation     phi_q(matrix_free);
+    const unsigned int n    = dealii::Utilities::pow(k + 1, dim);
+    const unsigned int n_q  = phi_q.n_q_points;
+    const unsigned int n_qm = phi.n_q_points;
+    const auto        &eos  = *settings.eos;
+    blending                = 0.f;
+
+    // Smoothness threshold and sharpness of Hennemann et al. (2021), eq. 37.
+    const double threshold = 0.5 * std::pow(10., -1.8 * std::pow(k + 1., 0.25));
+    const double sharpness = 9.21024;
+
+    for (unsigned int cell = 0; cell < matrix_free.n_cell_batches(); ++cell)
+      {
+        phi.reinit(cell);
+        phi.read_dof_values(solution);
+        phi.evaluate(dealii::EvaluationFlags::values);
+        StateTensor mean;
+        Number      volume = Number();
+        for (unsigned int q = 0; q < n_qm; ++q)
+          {
+            mean += phi.get_value(q) * phi.JxW(q);
+            volume += phi.JxW(q);
+          }
+        mean /= volume;
+        Number *dofs = phi.begin_dof_values();
+
+        for (unsigned int v = 0;
+             v < matrix_free.n_active_entries_per_cell_batch(cell);
+             ++v)
+          {
+            double w_mean[n_components];
+            for (unsigned int c = 0; c < n_components; ++c)
+              w_mean[c] = mean[c][v];
+            auto internal_energy = [&](const double *w) {
+              double m2 = 0.;
+              for (unsigned int d = 0; d < dim; ++d)
+                m2 += w[1 + d] * w[1 + d];
+              return (w[dim + 1] - 0.5 * m2 / w[0]) / w[0];
+            };
+            if (!eos.is_admissible(w_mean[0], internal_energy(w_mean)))
+              continue; // the unphysical-state guard reports it
+            auto scale = [&](const double theta) {
+              for (unsigned int c = 0; c < n_components; ++c)
+                for (unsigned int i = 0; i < n; ++i)
+                  dofs[c * n + i][v] =
+                    w_mean[c] + theta * (dofs[c * n + i][v] - w_mean[c]);
+            };
+
+            // Shock capturing: modal energy of rho p (Hennemann eqs. 35-36).
+            if (limiter.shock_capturing && k > 0)
+              {
+                for (unsigned int i = 0; i < n; ++i)
+                  {
+                    double w[n_components];
+                    for (unsigned int c = 0; c < n_components; ++c)
+                      w[c] = dofs[c * n + i][v];
+                    node_rho[i] = w[0];
+                    node_e[i]   = internal_energy(w);
+                  }
+                eos.pressure_and_sound_speed(n,
+                                             node_rho.data(),
+                                             node_e.data(),
+                                             node_p.data(),
+                                             node_c.data());
+                for (unsigned int i = 0; i < n; ++i)
+                  node_p[i] *= node_rho[i];
+                for (unsigned int j = 0; j < n; ++j)
+                  {
+                    modes[j] = 0.;
+                    for (unsigned int i = 0; i < n; ++i)
+                      modes[j] += inverse_vandermonde(j, i) * node_p[i];
+                  }
+                double total = 0., top = 0., below_top = 0., second = 0.;
+                for (unsigned int j = 0; j < n; ++j)
+                  {
+                    const double m2 = modes[j] * modes[j];
+                    total += m2;
+                    if (mode_degree[j] == k)
+                      top += m2;
+                    else
+                      below_top += m2;
+                    if (mode_degree[j] == k - 1)
+                      second += m2;
+                  }
+                const double energy =
+                  total > 0. ?
+                    std::max(top / total,
+                             below_top > 0. ? second / below_top : 0.) :
+                    0.;
+                double alpha = 1. / (1. + std::exp(-sharpness / threshold *
+                                                   (energy - threshold)));
+                alpha        = alpha < limiter.alpha_min ?
+                                 0. :
+                                 std::min(alpha, limiter.alpha_max);
+                if (alpha > 0.)
+                  scale(1. - alpha);
+                blending[matrix_free.get_cell_iterator(cell, v)
+                           ->active_cell_index()] = alpha;
+              }
+
+            if (!limiter.positivity)
+              continue;
+
+            // Zhang & Shu (2010): density, then internal energy, at the
+            // nodes and at the quadrature points of the cell integrals.
+            phi_q.reinit(cell);
+            for (unsigned int c = 0; c < n_components; ++c)
+              for (unsigned int i = 0; i < n; ++i)
+                phi_q.begin_dof_values()[c * n + i] = dofs[c * n + i];
+            phi_q.evaluate(dealii::EvaluationFlags::values);
+
+            auto point = [&](const unsigned int i, double *w) {
+              for (unsigned int c = 0; c < n_components; ++c)
+                w[c] =
+                  i < n ? dofs[c * n + i][v] : phi_q.get_value(i - n)[c][v];
+            };
+            const double epsilon = 1e-10 * w_mean[0];
+            double       theta   = 1.;
+            for (unsigned int i = 0; i < n + n_q; ++i)
+              {
+                double w[n_components];
+                point(i, w);
+                if (w[0] < epsilon)
+                  theta =
+                    std::min(theta, (w_mean[0] - epsilon) / (w_mean[0] - w[0]));
+              }
+            // Energy: largest t with w_mean + t (w - w_mean) admissible,
+            // found by bisection since e_min(rho) depends on the EOS.
+            double theta_e = 1.;
+            for (unsigned int i = 0; i < n + n_q; ++i)
+              {
+                double w[n_components], x[n_components];
+                point(i, w);
+                auto admissible = [&](const double t) {
+                  for (unsigned int c = 0; c < n_components; ++c)
+                    x[c] = w_mean[c] + t * theta * (w[c] - w_mean[c]);
+                  const double e_x = internal_energy(x);
+                  return e_x > eos.minimum_internal_energy(x[0]) +
+                                 1e-10 * std::abs(internal_energy(w_mean));
+                };
+                if (admissible(theta_e))
+                  continue;
+                double lo = 0., hi = theta_e;
+                for (unsigned int it = 0; it < 40; ++it)
+                  {
+                    const double mid            = 0.5 * (lo + hi);
+                    (admissible(mid) ? lo : hi) = mid;
+                  }
+                theta_e = lo;
+              }
+            theta *= theta_e;
+            if (theta < 1.)
+              scale(theta);
+          }
+        phi.set_dof_values(solution);
+      }
+  }
+} // namespace regolith::dg
