@@ -12,6 +12,7 @@
 #include <regolith/drivers/dg_driver.h>
 #include <regolith/drivers/run_log.h>
 #include <regolith/drivers/run_reports.h>
+#include <regolith/drivers/run_settings.h>
 #include <regolith/postprocess/field_output.h>
 #include <regolith/postprocess/statistics_file.h>
 
@@ -154,39 +155,15 @@ namespace regolith::drivers
     limiter.parse_parameters(prm);
 
     prm.enter_subsection("Time stepping");
-    scheme    = dg::parse_time_stepping_scheme(prm.get("Scheme"));
-    courant   = prm.get_double("Courant number");
-    end_time  = prm.get_double("End time");
-    max_steps = prm.get_integer("Maximum number of steps");
-    check_input(courant > 0., "Time stepping/Courant number", "must be > 0");
-    check_input(end_time > 0., "Time stepping/End time", "must be > 0");
+    scheme = dg::parse_time_stepping_scheme(prm.get("Scheme"));
     prm.leave_subsection();
 
+    run_settings.parse_parameters(prm);
     prm.enter_subsection("Output");
-    output_interval     = prm.get_double("Output interval");
-    write_fields        = prm.get_bool("Write fields");
-    statistics_interval = prm.get_integer("Statistics interval");
-    quiet               = prm.get("Screen output") == "quiet";
-    reports = dealii::Utilities::split_string_list(prm.get("Report"), ',');
     line_probe.parse_parameters(prm, "Output");
     prm.leave_subsection();
 
-    prm.enter_subsection("Refinement study");
-    study_levels     = prm.get_integer("Number of levels");
-    checked_variable = prm.get("Checked variable") == "density" ?
-                         0 :
-                         (prm.get("Checked variable") == "velocity" ? 1 : 2);
-    checked_norm     = prm.get("Checked norm") == "L1" ?
-                         0 :
-                         (prm.get("Checked norm") == "L2" ? 1 : 2);
-    minimum_order    = prm.get_double("Minimum order");
-    maximum_order    = prm.get_double("Maximum order");
-    error_bound      = prm.get_double("Error bound");
-    prm.leave_subsection();
-
-    const bool wants_errors =
-      std::find(reports.begin(), reports.end(), "errors") != reports.end();
-    check_input(!wants_errors || problem.solution->is_exact(),
+    check_input(!run_settings.wants("errors") || problem.solution->is_exact(),
                 "Output/Report",
                 "'errors' needs an initial condition with an exact solution");
   }
@@ -200,7 +177,7 @@ namespace regolith::drivers
   {
     using namespace dealii;
     Timer      wall_timer;
-    RunLog     log(comm, quiet);
+    RunLog     log(comm, run_settings.quiet);
     const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
 
     // Mesh, DG space and operator.
@@ -249,7 +226,7 @@ namespace regolith::drivers
         if (root)
           std::filesystem::create_directories(directory);
         MPI_Barrier(comm);
-        if (write_fields)
+        if (run_settings.write_fields)
           fields =
             std::make_unique<postprocess::FieldOutput<dim>>(directory, eos);
         statistics = std::make_unique<postprocess::StatisticsFile<dim>>(
@@ -283,14 +260,17 @@ namespace regolith::drivers
 
     // Time loop.
     double       time = 0., dt = 0.;
-    unsigned int step  = 0;
-    double next_output = output_interval > 0. ? output_interval : end_time;
-    Timer  stepping_timer;
+    unsigned int step        = 0;
+    double       next_output = run_settings.output_interval > 0. ?
+                                 run_settings.output_interval :
+                                 run_settings.end_time;
+    Timer        stepping_timer;
     stepping_timer.stop();
-    while (time < end_time * (1. - 1e-12) && step < max_steps)
+    while (time < run_settings.end_time * (1. - 1e-12) &&
+           step < run_settings.max_steps)
       {
         dg::AdmissibilityReport<dim> admissible;
-        dt = op->compute_time_step(solution, courant, admissible);
+        dt = op->compute_time_step(solution, run_settings.courant, admissible);
         if (Utilities::MPI::min(admissible.admissible ? 1 : 0, comm) == 0 ||
             dt <= 0.)
           {
@@ -304,7 +284,7 @@ namespace regolith::drivers
             throw UnphysicalStateError(
               describe_inadmissible_state(admissible, comm, step, time));
           }
-        dt        = std::min({dt, end_time - time, next_output - time});
+        dt = std::min({dt, run_settings.end_time - time, next_output - time});
         last_good = solution;
 
         stepping_timer.start();
@@ -314,28 +294,31 @@ namespace regolith::drivers
         ++step;
 
         const bool output_now = time >= next_output * (1. - 1e-12);
-        if (statistics && (step % statistics_interval == 0 || output_now))
+        if (statistics &&
+            (step % run_settings.statistics_interval == 0 || output_now))
           statistics->write(step, time, dt, op->compute_integrals(solution));
         if (output_now)
           {
             write_outputs(solution, time, op->compute_integrals(solution));
-            next_output = output_interval > 0. ?
-                            std::min(end_time, next_output + output_interval) :
-                            end_time;
+            next_output =
+              run_settings.output_interval > 0. ?
+                std::min(run_settings.end_time,
+                         next_output + run_settings.output_interval) :
+                run_settings.end_time;
           }
         log.progress(step,
                      time,
                      dt,
-                     end_time,
+                     run_settings.end_time,
                      wall_timer.wall_time(),
                      result.n_dofs * result.n_rk_stages * double(step) /
                        std::max(stepping_timer.wall_time(), 1e-30));
       }
-    if (time < end_time * (1. - 1e-12))
+    if (time < run_settings.end_time * (1. - 1e-12))
       {
         write_outputs(solution, time, op->compute_integrals(solution));
         log.message("Stopped at the maximum number of steps (" +
-                    std::to_string(max_steps) + ").");
+                    std::to_string(run_settings.max_steps) + ").");
       }
 
     const dg::SolutionIntegrals<dim> final_integrals =
@@ -363,10 +346,9 @@ namespace regolith::drivers
     if (write_files && root)
       write_summary(directory + "/summary.json", result);
     log.finish(result.n_steps, result.wall_time, result.throughput);
-    if (!quiet)
+    if (!run_settings.quiet)
       log.message("Results in " + directory + "/");
-    if (std::find(reports.begin(), reports.end(), "statistics") !=
-        reports.end())
+    if (run_settings.wants("statistics"))
       for (const auto &line : statistics_lines)
         log.report(line);
     return result;
@@ -377,14 +359,11 @@ namespace regolith::drivers
   void
   DGDriver<dim>::print_report(const RunResult &result) const
   {
-    RunLog log(comm, quiet);
-    auto   wants = [&](const std::string &name) {
-      return std::find(reports.begin(), reports.end(), name) != reports.end();
-    };
-    if (wants("conservation"))
+    RunLog log(comm, run_settings.quiet);
+    if (run_settings.wants("conservation"))
       for (const auto &line : format_conservation(result, dim))
         log.report(line);
-    if (wants("errors") && result.errors)
+    if (run_settings.wants("errors") && result.errors)
       for (const auto &line : format_errors(*result.errors))
         log.report(line);
   }
@@ -396,7 +375,7 @@ namespace regolith::drivers
                          const unsigned int command_line_levels) const
   {
     const unsigned int levels =
-      command_line_levels > 0 ? command_line_levels : study_levels;
+      command_line_levels > 0 ? command_line_levels : run_settings.study_levels;
     if (levels < 2)
       {
         print_report(run(directory, 0, true));
@@ -415,59 +394,9 @@ namespace regolith::drivers
           run(directory + "/level_" + std::to_string(level), level, true));
         print_report(results.back());
       }
-    write_convergence_table(results, directory, comm, quiet, dim);
+    write_convergence_table(results, directory, comm, run_settings.quiet, dim);
 
-    // The checks a user (or a test) asked for.
-    const char *norm =
-      checked_norm == 0 ? "L1" : (checked_norm == 1 ? "L2" : "Linf");
-    const unsigned int v        = checked_variable;
-    const char        *variable = postprocess::ErrorNorms::names[v];
-    const double       e_fine = results.back().errors->values[v][checked_norm];
-    const double       e_prev =
-      results[results.size() - 2].errors->values[v][checked_norm];
-    const double eoc = std::log(e_prev / e_fine) /
-                       std::log(std::pow(double(results.back().n_dofs) /
-                                           results[results.size() - 2].n_dofs,
-                                         1. / dim));
-    bool   passed = true;
-    RunLog log(comm, false);
-    char   line[256];
-    if (minimum_order > 0. || maximum_order > 0.)
-      {
-        const bool ok =
-          eoc >= minimum_order && (maximum_order <= 0. || eoc <= maximum_order);
-        std::snprintf(line,
-                      sizeof(line),
-                      "check: %s %s EOC on the finest level %.2f in "
-                      "[%.2f, %s]: %s",
-                      variable,
-                      norm,
-                      eoc,
-                      minimum_order,
-                      maximum_order > 0. ?
-                        (std::to_string(maximum_order).substr(0, 4)).c_str() :
-                        "inf",
-                      ok ? "yes" : "no");
-        log.report(line);
-        passed = passed && ok;
-      }
-    if (error_bound > 0.)
-      {
-        const bool ok = e_fine <= error_bound;
-        std::snprintf(line,
-                      sizeof(line),
-                      "check: %s %s error on the finest level %.5e <= "
-                      "%.5e: %s",
-                      variable,
-                      norm,
-                      e_fine,
-                      error_bound,
-                      ok ? "yes" : "no");
-        log.report(line);
-        passed = passed && ok;
-      }
-    if (!passed)
-      throw CheckFailed("refinement study: a check failed (see above)");
+    check_refinement_study(results, run_settings, comm, dim);
   }
 
   template class DGDriver<1>;

@@ -31,7 +31,10 @@ namespace regolith::drivers
     prm.leave_subsection();
 
     prm.enter_subsection("Refinement study");
-    study_levels    = prm.get_integer("Number of levels");
+    study_levels        = prm.get_integer("Number of levels");
+    const auto variable = prm.get("Checked variable");
+    checked_variable =
+      variable == "density" ? 0 : (variable == "velocity" ? 1 : 2);
     const auto norm = prm.get("Checked norm");
     checked_norm    = norm == "L1" ? 0 : (norm == "L2" ? 1 : 2);
     minimum_order   = prm.get_double("Minimum order");
@@ -51,8 +54,10 @@ namespace regolith::drivers
     const char        *norm   = n == 0 ? "L1" : (n == 1 ? "L2" : "Linf");
     const RunResult   &fine   = results.back();
     const RunResult   &coarse = results[results.size() - 2];
-    const double       e_fine = fine.errors->values[0][n];
-    const double       e_prev = coarse.errors->values[0][n];
+    const unsigned int v      = settings.checked_variable;
+    const char        *name   = postprocess::ErrorNorms::names[v];
+    const double       e_fine = fine.errors->values[v][n];
+    const double       e_prev = coarse.errors->values[v][n];
     const double       eoc =
       std::log(e_prev / e_fine) /
       std::log(std::pow(double(fine.n_dofs) / coarse.n_dofs, 1. / dim));
@@ -68,8 +73,9 @@ namespace regolith::drivers
         std::snprintf(
           line,
           sizeof(line),
-          "check: density %s EOC on the finest level %.2f in "
+          "check: %s %s EOC on the finest level %.2f in "
           "[%.2f, %s]: %s",
+          name,
           norm,
           eoc,
           settings.minimum_order,
@@ -85,8 +91,9 @@ namespace regolith::drivers
         const bool ok = e_fine <= settings.error_bound;
         std::snprintf(line,
                       sizeof(line),
-                      "check: density %s error on the finest level %.5e <= "
+                      "check: %s %s error on the finest level %.5e <= "
                       "%.5e: %s",
+                      name,
                       norm,
                       e_fine,
                       settings.error_bound,

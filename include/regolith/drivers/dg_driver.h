@@ -6,28 +6,17 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <regolith/dg/time_integrator.h>
+#include <regolith/drivers/run_result.h>
+#include <regolith/drivers/run_settings.h>
 #include <regolith/mesh/box_geometry.h>
 #include <regolith/postprocess/error_norms.h>
 #include <regolith/postprocess/line_probe.h>
 #include <regolith/problem/flow_problem.h>
 
-#include <optional>
 #include <string>
 
 namespace regolith::drivers
 {
-  /// What a run measured, for summary.json and refinement studies.
-  struct RunResult
-  {
-    unsigned long long n_cells = 0, n_dofs = 0;
-    unsigned int       n_steps = 0, n_rk_stages = 0;
-    double             final_time = 0., wall_time = 0., time_stepping_time = 0.;
-    double             throughput = 0.;
-    double mass_change = 0., momentum_change = 0., energy_change = 0.;
-    std::optional<postprocess::ErrorNorms> errors;
-  };
-
-
   /**
    * The DG solver run from a parameter file: reads and validates every
    * parameter in its constructor (so bad input fails before anything is
@@ -70,19 +59,10 @@ namespace regolith::drivers
     problem::FlowProblem<dim>                   problem;
     postprocess::LineProbe<dim>                 line_probe;
 
-    unsigned int             degree;
-    physics::NumericalFlux   flux;
-    dg::LimiterSettings      limiter;
-    dg::TimeSteppingScheme   scheme;
-    double                   courant, end_time;
-    unsigned int             max_steps;
-    double                   output_interval;
-    bool                     write_fields;
-    unsigned int             statistics_interval;
-    bool                     quiet;
-    std::vector<std::string> reports;
-    unsigned int             study_levels;
-    unsigned int             checked_variable, checked_norm;
-    double                   minimum_order, maximum_order, error_bound;
+    unsigned int           degree;
+    physics::NumericalFlux flux;
+    dg::LimiterSettings    limiter;
+    dg::TimeSteppingScheme scheme;
+    RunSettings            run_settings;
   };
 } // namespace regolith::drivers

@@ -5,7 +5,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
-#include <regolith/drivers/dg_driver.h>
+#include <regolith/drivers/run_result.h>
 
 #include <algorithm>
 #include <string>
@@ -41,6 +41,8 @@ namespace regolith::drivers
     bool                     quiet               = false;
     std::vector<std::string> reports;
     unsigned int             study_levels = 0;
+    /// 0: density, 1: velocity, 2: pressure.
+    unsigned int checked_variable = 0;
     /// 0: L1, 1: L2, 2: Linf.
     unsigned int checked_norm  = 1;
     double       minimum_order = 0., maximum_order = 0., error_bound = 0.;
@@ -49,8 +51,8 @@ namespace regolith::drivers
 
   /**
    * The checks of subsection Refinement study on the finest two levels of
-   * @p results (the density error in the checked norm): prints one
-   * "check: ..." line per requested check, in the DG driver's wording, and
+   * @p results (the error of the checked variable in the checked norm):
+   * prints one "check: ..." line per requested check and
    * throws CheckFailed if one fails.
    */
   void

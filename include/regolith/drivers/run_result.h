@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#pragma once
+
+#include <regolith/postprocess/error_norms.h>
+
+#include <optional>
+
+namespace regolith::drivers
+{
+  /// What a run measured, for summary.json and refinement studies.
+  struct RunResult
+  {
+    unsigned long long n_cells = 0, n_dofs = 0;
+    unsigned int       n_steps = 0, n_rk_stages = 0;
+    double             final_time = 0., wall_time = 0., time_stepping_time = 0.;
+    double             throughput = 0.;
+    double mass_change = 0., momentum_change = 0., energy_change = 0.;
+    std::optional<postprocess::ErrorNorms> errors;
+  };
+} // namespace regolith::drivers
