@@ -357,46 +357,19 @@ namespace regolith::drivers
 
   template <int dim>
   void
-  DGDriver<dim>::print_report(const RunResult &result) const
-  {
-    RunLog log(comm, run_settings.quiet);
-    if (run_settings.wants("conservation"))
-      for (const auto &line : format_conservation(result, dim))
-        log.report(line);
-    if (run_settings.wants("errors") && result.errors)
-      for (const auto &line : format_errors(*result.errors))
-        log.report(line);
-  }
-
-
-  template <int dim>
-  void
   DGDriver<dim>::execute(const std::string &directory,
                          const unsigned int command_line_levels) const
   {
-    const unsigned int levels =
-      command_line_levels > 0 ? command_line_levels : run_settings.study_levels;
-    if (levels < 2)
-      {
-        print_report(run(directory, 0, true));
-        return;
-      }
-
-    check_input(problem.solution->is_exact(),
-                "Refinement study/Number of levels",
-                "a refinement study needs an initial condition with an exact "
-                "solution (isentropic vortex, or a Riemann problem in an "
-                "ideal or stiffened gas)");
-    std::vector<RunResult> results;
-    for (unsigned int level = 0; level < levels; ++level)
-      {
-        results.push_back(
-          run(directory + "/level_" + std::to_string(level), level, true));
-        print_report(results.back());
-      }
-    write_convergence_table(results, directory, comm, run_settings.quiet, dim);
-
-    check_refinement_study(results, run_settings, comm, dim);
+    run_single_or_study(
+      [this](const std::string &dir, const unsigned int level) {
+        return run(dir, level, true);
+      },
+      problem.solution->is_exact(),
+      directory,
+      command_line_levels > 0 ? command_line_levels : run_settings.study_levels,
+      run_settings,
+      comm,
+      dim);
   }
 
   template class DGDriver<1>;

@@ -4,6 +4,7 @@
 
 #include <regolith/base/exceptions.h>
 #include <regolith/drivers/run_log.h>
+#include <regolith/drivers/run_reports.h>
 #include <regolith/drivers/run_settings.h>
 
 #include <cmath>
@@ -103,5 +104,54 @@ namespace regolith::drivers
       }
     if (!passed)
       throw CheckFailed("refinement study: a check failed (see above)");
+  }
+
+
+  void
+  print_run_report(const RunResult   &result,
+                   const RunSettings &settings,
+                   MPI_Comm           comm,
+                   const int          dim)
+  {
+    RunLog log(comm, settings.quiet);
+    if (settings.wants("conservation"))
+      for (const auto &line : format_conservation(result, dim))
+        log.report(line);
+    if (settings.wants("errors") && result.errors)
+      for (const auto &line : format_errors(*result.errors))
+        log.report(line);
+  }
+
+
+  void
+  run_single_or_study(
+    const std::function<RunResult(const std::string &, unsigned int)> &run,
+    const bool         has_exact_solution,
+    const std::string &directory,
+    const unsigned int levels,
+    const RunSettings &settings,
+    MPI_Comm           comm,
+    const int          dim)
+  {
+    if (levels < 2)
+      {
+        print_run_report(run(directory, 0), settings, comm, dim);
+        return;
+      }
+    check_input(has_exact_solution,
+                "Refinement study/Number of levels",
+                "a refinement study needs an initial condition with an exact "
+                "solution (isentropic vortex, a Riemann problem in an ideal "
+                "or stiffened gas, or expressions with Is exact solution = "
+                "true)");
+    std::vector<RunResult> results;
+    for (unsigned int level = 0; level < levels; ++level)
+      {
+        results.push_back(
+          run(directory + "/level_" + std::to_string(level), level));
+        print_run_report(results.back(), settings, comm, dim);
+      }
+    write_convergence_table(results, directory, comm, settings.quiet, dim);
+    check_refinement_study(results, settings, comm, dim);
   }
 } // namespace regolith::drivers

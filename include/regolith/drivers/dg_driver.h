@@ -50,9 +50,6 @@ namespace regolith::drivers
     execute(const std::string &directory, unsigned int study_levels) const;
 
   private:
-    void
-    print_report(const RunResult &result) const;
-
     MPI_Comm                                    comm;
     std::shared_ptr<const eos::EquationOfState> eos;
     mesh::BoxGeometry<dim>                      geometry;

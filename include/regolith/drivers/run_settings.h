@@ -8,6 +8,7 @@
 #include <regolith/drivers/run_result.h>
 
 #include <algorithm>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -60,4 +61,29 @@ namespace regolith::drivers
                          const RunSettings            &settings,
                          MPI_Comm                      comm,
                          int                           dim);
+
+
+  /// Prints the conservation and error reports that Output/Report asks for.
+  void
+  print_run_report(const RunResult   &result,
+                   const RunSettings &settings,
+                   MPI_Comm           comm,
+                   int                dim);
+
+
+  /**
+   * What every flow driver's execute() does: one run of @p run, or, with
+   * @p levels >= 2 (from the command line or Refinement study), a study at
+   * successive refinements in level_N/ with the convergence table and the
+   * requested checks. @p run(directory, extra_refinements) runs one case.
+   */
+  void
+  run_single_or_study(
+    const std::function<RunResult(const std::string &, unsigned int)> &run,
+    bool               has_exact_solution,
+    const std::string &directory,
+    unsigned int       levels,
+    const RunSettings &settings,
+    MPI_Comm           comm,
+    int                dim);
 } // namespace regolith::drivers
