@@ -81,7 +81,9 @@ namespace regolith::drivers
     prm.declare_entry("Write fields",
                       "true",
                       Patterns::Bool(),
-                      "Write VTU/PVTU fields and solution.pvd.");
+                      "Write the fields (in the Field format) at the output "
+                      "times.");
+    postprocess::FieldOutput<dim>::declare_parameters(prm);
     prm.declare_entry("Statistics interval",
                       "10",
                       Patterns::Integer(1),
@@ -134,6 +136,8 @@ namespace regolith::drivers
                       "If > 0, the study fails unless the error on the "
                       "finest level is at most this.");
     prm.leave_subsection();
+
+    io::CheckpointSettings::declare_parameters(prm);
   }
 
 
@@ -161,7 +165,9 @@ namespace regolith::drivers
     run_settings.parse_parameters(prm);
     prm.enter_subsection("Output");
     line_probe.parse_parameters(prm, "Output");
+    field_format = postprocess::FieldOutput<dim>::parse_format(prm);
     prm.leave_subsection();
+    checkpointing.parse_parameters(prm);
 
     check_input(!run_settings.wants("errors") || problem.solution->is_exact(),
                 "Output/Report",
@@ -183,7 +189,20 @@ namespace regolith::drivers
     // Mesh, DG space and operator.
     mesh::BoxGeometry<dim> box = geometry;
     box.global_refinements += extra_refinements;
-    const auto      tria = box.create_triangulation(comm, problem.periodic);
+    // Checkpoints: a resumed run takes its (possibly adapted) mesh, solution
+    // and run state from the newest complete checkpoint, checked here
+    // against this run before anything is written.
+    io::Checkpointer<dim> checkpoints(checkpointing,
+                                      directory,
+                                      box,
+                                      problem.periodic,
+                                      degree,
+                                      comm,
+                                      write_files);
+    const auto            tria = checkpoints.resuming() ?
+                                   checkpoints.create_triangulation() :
+                                   box.create_triangulation(comm, problem.periodic);
+
     MappingQ1<dim>  mapping;
     FESystem<dim>   fe(FE_DGQ<dim>(degree), dim + 2);
     DoFHandler<dim> dof_handler(*tria);
@@ -215,9 +234,14 @@ namespace regolith::drivers
                n_simd_lanes,
                problem.describe_boundaries());
 
-    problem::ConservedStateFunction<dim> initial(problem.solution, eos, 0.);
-    op->project(initial, solution);
-    op->limit(solution);
+    if (checkpoints.resuming())
+      checkpoints.read_solution(dof_handler, solution);
+    else
+      {
+        problem::ConservedStateFunction<dim> initial(problem.solution, eos, 0.);
+        op->project(initial, solution);
+        op->limit(solution);
+      }
 
     std::unique_ptr<postprocess::FieldOutput<dim>>    fields;
     std::unique_ptr<postprocess::StatisticsFile<dim>> statistics;
@@ -228,10 +252,14 @@ namespace regolith::drivers
         MPI_Barrier(comm);
         if (run_settings.write_fields)
           fields =
-            std::make_unique<postprocess::FieldOutput<dim>>(directory, eos);
+            std::make_unique<postprocess::FieldOutput<dim>>(directory,
+                                                            eos,
+                                                            field_format);
         statistics = std::make_unique<postprocess::StatisticsFile<dim>>(
           directory + "/statistics.csv",
-          comm);
+          comm,
+          checkpoints.resuming() ? checkpoints.resumed_state().statistics_size :
+                                   0);
       }
 
     std::vector<std::string> statistics_lines;
@@ -252,11 +280,14 @@ namespace regolith::drivers
       ++n_outputs;
     };
 
-    const dg::SolutionIntegrals<dim> initial_integrals =
+    dg::SolutionIntegrals<dim> initial_integrals =
       op->compute_integrals(solution);
-    write_outputs(solution, 0., initial_integrals);
-    if (statistics)
-      statistics->write(0, 0., 0., initial_integrals);
+    if (!checkpoints.resuming())
+      {
+        write_outputs(solution, 0., initial_integrals);
+        if (statistics)
+          statistics->write(0, 0., 0., initial_integrals);
+      }
 
     // Time loop.
     double       time = 0., dt = 0.;
@@ -264,7 +295,46 @@ namespace regolith::drivers
     double       next_output = run_settings.output_interval > 0. ?
                                  run_settings.output_interval :
                                  run_settings.end_time;
-    Timer        stepping_timer;
+    // What a checkpoint needs besides mesh and solution, and its inverse.
+    auto run_state = [&]() {
+      io::RunState<dim> s;
+      s.time              = time;
+      s.next_output       = next_output;
+      s.step              = step;
+      s.n_outputs         = n_outputs;
+      s.initial_integrals = initial_integrals;
+      s.report_lines      = statistics_lines;
+      if (fields)
+        s.field_outputs = fields->save_state();
+      if (statistics)
+        s.statistics_size = statistics->size();
+      return s;
+    };
+    if (checkpoints.resuming())
+      {
+        const io::RunState<dim> &s = checkpoints.resumed_state();
+        time                       = s.time;
+        step                       = s.step;
+        n_outputs                  = s.n_outputs;
+        initial_integrals          = s.initial_integrals;
+        statistics_lines           = s.report_lines;
+        if (fields)
+          fields->restore_state(s.field_outputs);
+        // The end time or output interval may have changed since.
+        next_output =
+          run_settings.output_interval > 0. ?
+            std::min(run_settings.end_time,
+                     s.next_output > time * (1. + 1e-12) ?
+                       s.next_output :
+                       s.next_output + run_settings.output_interval) :
+            run_settings.end_time;
+        log.message("Resumed from " + checkpoints.resumed_from() + " at step " +
+                    std::to_string(step) + ", t = " + std::to_string(time));
+      }
+    io::RunState<dim>  last_good_state;
+    const unsigned int first_step = step; // > 0 when resumed
+
+    Timer stepping_timer;
     stepping_timer.stop();
     while (time < run_settings.end_time * (1. - 1e-12) &&
            step < run_settings.max_steps)
@@ -274,18 +344,35 @@ namespace regolith::drivers
         if (Utilities::MPI::min(admissible.admissible ? 1 : 0, comm) == 0 ||
             dt <= 0.)
           {
-            // Stop after writing the last good state.
-            if (fields && step > 0)
-              fields->write(mapping,
-                            dof_handler,
-                            last_good,
-                            time - dt,
-                            &op->blending_factors());
-            throw UnphysicalStateError(
-              describe_inadmissible_state(admissible, comm, step, time));
+            // Stop after writing the last good state (fields and a
+            // checkpoint to resume from, e.g. with a smaller Courant number).
+            std::string message =
+              describe_inadmissible_state(admissible, comm, step, time);
+            if (last_good.size() > 0)
+              {
+                if (fields)
+                  fields->write(mapping,
+                                dof_handler,
+                                last_good,
+                                last_good_state.time,
+                                &op->blending_factors());
+                const std::string saved =
+                  checkpoints.write_last_good(dof_handler,
+                                              last_good,
+                                              last_good_state);
+                char good[64];
+                std::snprintf(good, sizeof(good), "%.9g", last_good_state.time);
+                if (!saved.empty())
+                  message += " Checkpoint of the last good state (step " +
+                             std::to_string(last_good_state.step) +
+                             ", t = " + good + "): " + saved +
+                             " (continue with Checkpointing/Resume = true).";
+              }
+            throw UnphysicalStateError(message);
           }
         dt = std::min({dt, run_settings.end_time - time, next_output - time});
-        last_good = solution;
+        last_good       = solution;
+        last_good_state = run_state();
 
         stepping_timer.start();
         integrator.perform_time_step(*op, time, dt, solution);
@@ -306,14 +393,21 @@ namespace regolith::drivers
                          next_output + run_settings.output_interval) :
                 run_settings.end_time;
           }
+        checkpoints.write_if_due(dof_handler, solution, run_state());
         log.progress(step,
                      time,
                      dt,
                      run_settings.end_time,
                      wall_timer.wall_time(),
-                     result.n_dofs * result.n_rk_stages * double(step) /
+                     result.n_dofs * result.n_rk_stages *
+                       double(step - first_step) /
                        std::max(stepping_timer.wall_time(), 1e-30));
       }
+    // A final checkpoint lets a later run go on (e.g. to a later end time);
+    // it is taken before the step-limit output below, which a continuation
+    // would not have.
+    if (checkpointing.enabled())
+      checkpoints.write(dof_handler, solution, run_state());
     if (time < run_settings.end_time * (1. - 1e-12))
       {
         write_outputs(solution, time, op->compute_integrals(solution));
@@ -326,7 +420,8 @@ namespace regolith::drivers
     result.n_steps            = step;
     result.final_time         = time;
     result.time_stepping_time = stepping_timer.wall_time();
-    result.throughput = result.n_dofs * double(result.n_rk_stages) * step /
+    result.throughput         = result.n_dofs * double(result.n_rk_stages) *
+                        (step - first_step) /
                         std::max(result.time_stepping_time, 1e-30);
     result.mass_change =
       relative_change(initial_integrals.mass, final_integrals.mass);

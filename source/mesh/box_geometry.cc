@@ -121,7 +121,7 @@ namespace regolith::mesh
 
   template <int dim>
   std::unique_ptr<dealii::parallel::TriangulationBase<dim>>
-  BoxGeometry<dim>::create_triangulation(
+  BoxGeometry<dim>::create_coarse_triangulation(
     MPI_Comm                     comm,
     const std::array<bool, dim> &periodic) const
   {
@@ -155,7 +155,18 @@ namespace regolith::mesh
                                           pairs);
     if (!pairs.empty())
       tria->add_periodicity(pairs);
+    return tria;
+  }
 
+
+  template <int dim>
+  std::unique_ptr<dealii::parallel::TriangulationBase<dim>>
+  BoxGeometry<dim>::create_triangulation(
+    MPI_Comm                     comm,
+    const std::array<bool, dim> &periodic) const
+  {
+    using namespace dealii;
+    auto tria = create_coarse_triangulation(comm, periodic);
     tria->refine_global(global_refinements);
     for (unsigned int r = 0; r < local_refinements; ++r)
       {

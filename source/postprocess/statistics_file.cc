@@ -2,14 +2,30 @@
 // SPDX-FileCopyrightText: 2026 the regolith authors
 #include <regolith/postprocess/statistics_file.h>
 
+#include <filesystem>
+
 namespace regolith::postprocess
 {
   template <int dim>
-  StatisticsFile<dim>::StatisticsFile(const std::string &file_name,
-                                      MPI_Comm           comm)
+  StatisticsFile<dim>::StatisticsFile(const std::string   &file_name,
+                                      MPI_Comm             comm,
+                                      const std::uintmax_t resume_size)
+    : file_name(file_name)
   {
     if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
       return;
+    // A resumed run drops the rows written after its checkpoint (by the run
+    // that was stopped) and appends; if the file is gone or shorter, it
+    // starts a new one.
+    std::error_code error;
+    const auto      size = std::filesystem::file_size(file_name, error);
+    if (resume_size > 0 && !error && size >= resume_size)
+      {
+        std::filesystem::resize_file(file_name, resume_size);
+        out.open(file_name, std::ios::app);
+        out.precision(12);
+        return;
+      }
     out.open(file_name);
     out << "step,time,dt,mass,momentum_x,momentum_y,momentum_z,energy,"
            "min_density,max_density,min_pressure,max_pressure\n";
@@ -30,6 +46,14 @@ namespace regolith::postprocess
         << s.momentum[0] << ',' << s.momentum[1] << ',' << s.momentum[2] << ','
         << s.energy << ',' << s.min_density << ',' << s.max_density << ','
         << s.min_pressure << ',' << s.max_pressure << std::endl;
+  }
+
+  template <int dim>
+  std::uintmax_t
+  StatisticsFile<dim>::size() const
+  {
+    // Every row is flushed, so the file's size is what has been written.
+    return out.is_open() ? std::filesystem::file_size(file_name) : 0;
   }
 
   template class StatisticsFile<1>;

@@ -8,8 +8,10 @@
 #include <regolith/dg/time_integrator.h>
 #include <regolith/drivers/run_result.h>
 #include <regolith/drivers/run_settings.h>
+#include <regolith/io/checkpoint.h>
 #include <regolith/mesh/box_geometry.h>
 #include <regolith/postprocess/error_norms.h>
+#include <regolith/postprocess/field_output.h>
 #include <regolith/postprocess/line_probe.h>
 #include <regolith/problem/flow_problem.h>
 
@@ -28,7 +30,8 @@ namespace regolith::drivers
   {
   public:
     /// Declares Discretization, Time stepping, Output, Geometry,
-    /// Initial conditions, Boundary conditions and Refinement study.
+    /// Initial conditions, Boundary conditions, Checkpointing and
+    /// Refinement study.
     static void
     declare_parameters(dealii::ParameterHandler &prm);
 
@@ -61,5 +64,8 @@ namespace regolith::drivers
     dg::LimiterSettings    limiter;
     dg::TimeSteppingScheme scheme;
     RunSettings            run_settings;
+
+    postprocess::FieldFormat field_format;
+    io::CheckpointSettings   checkpointing;
   };
 } // namespace regolith::drivers

@@ -39,6 +39,14 @@ namespace regolith::mesh
     create_triangulation(MPI_Comm                     comm,
                          const std::array<bool, dim> &periodic) const;
 
+    /**
+     * The coarse mesh alone (subdivisions and periodicity, no refinement):
+     * what a saved refinement (a checkpoint) is loaded onto.
+     */
+    std::unique_ptr<dealii::parallel::TriangulationBase<dim>>
+    create_coarse_triangulation(MPI_Comm                     comm,
+                                const std::array<bool, dim> &periodic) const;
+
     dealii::Point<dim>        lower, upper;
     std::vector<unsigned int> subdivisions;
     unsigned int              global_refinements = 0;

@@ -6,6 +6,7 @@
 
 #include <regolith/dg/dg_operator.h>
 
+#include <cstdint>
 #include <fstream>
 #include <string>
 
@@ -21,7 +22,11 @@ namespace regolith::postprocess
   class StatisticsFile
   {
   public:
-    StatisticsFile(const std::string &file_name, MPI_Comm comm);
+    /// Starts the file, or, if @p resume_size > 0, keeps its first
+    /// @p resume_size bytes (the rows up to a checkpoint) and appends.
+    StatisticsFile(const std::string &file_name,
+                   MPI_Comm           comm,
+                   std::uintmax_t     resume_size = 0);
 
     void
     write(unsigned int                      step,
@@ -29,7 +34,13 @@ namespace regolith::postprocess
           double                            dt,
           const dg::SolutionIntegrals<dim> &s);
 
+    /// Bytes written so far (rank 0; 0 elsewhere): where a resumed run
+    /// continues the file.
+    std::uintmax_t
+    size() const;
+
   private:
+    std::string   file_name;
     std::ofstream out;
   };
 } // namespace regolith::postprocess
