@@ -14,10 +14,11 @@
 //  3. Resume refuses (exit status 1, message naming the entry) a different
 //     polynomial degree, dimension or coarse mesh, and a directory without
 //     checkpoints.
-//  4. A run made unstable by a Courant number of 3 stops with exit status
-//     2, a message with step, time, position and values, and a checkpoint
-//     of the last good state; resuming from it with Courant number 0.3
-//     finishes (exit status 0).
+//  4. Toro's 123 problem (two rarefactions, near vacuum) without limiter
+//     turns unphysical after a few steps: exit status 2, a message with
+//     step, time, position and values, and a checkpoint of the last good
+//     state; resuming from it with the positivity limiter on reaches the
+//     end time (exit status 0).
 #include <deal.II/base/mpi.h>
 
 #include <regolith/base/application.h>
@@ -178,18 +179,26 @@ main(int argc, char **argv)
     }
 
   // 4.
-  const auto [unstable, why] =
-    run(with("unstable",
-             1000,
-             "subsection Time stepping\n  set Courant number = 3\nend\n"));
-  std::cout << "Courant number 3: exit status " << unstable << "\n"
+  const std::string toro_123 =
+    "subsection Initial conditions\n  subsection Riemann problem\n    set "
+    "Left state = 1, -2, 0.4\n    set Right state = 1, 2, 0.4\n  end\nend\n"
+    "subsection Time stepping\n  set End time = 0.15\nend\n";
+  const auto [unstable, why] = run(with("unstable", 1000, toro_123));
+  std::cout << "Toro 123 without limiter: exit status " << unstable << "\n"
             << why << "kept:" << checkpoints("unstable") << std::endl;
   const auto [resumed, text] =
     run(with("unstable",
              1000,
-             resume + "subsection Time stepping\n  set Courant number = 0.3\n  "
-                      "set End time = 0.1\nend\n"));
-  std::cout << "resumed with Courant number 0.3: exit status " << resumed
+             toro_123 + resume +
+               "subsection Shock capturing\n  set Positivity limiter = "
+               "true\nend\n"));
+  std::cout << "resumed with the positivity limiter: exit status " << resumed
             << "\n"
             << text;
+  std::ifstream stats("unstable/statistics.csv");
+  std::string   line, last;
+  while (std::getline(stats, line))
+    last = line;
+  std::cout << "last statistics row: step " << last.substr(0, last.find(','))
+            << ", t = " << last.substr(last.find(',') + 1, 4) << std::endl;
 }

@@ -60,7 +60,7 @@ end
 
   using namespace dealii;
   HDF5::File file("results/solution_0000.h5", HDF5::File::FileAccessMode::open);
-  const auto nodes_set = file.open_dataset("nodes");
+  auto       nodes_set = file.open_dataset("nodes");
   const auto dims      = nodes_set.get_dimensions();
   const auto nodes     = nodes_set.read<FullMatrix<double>>();
   const auto cells     = file.open_dataset("cells").get_dimensions();
