@@ -26,7 +26,7 @@ namespace regolith::postprocess
       "output time and solution.pvd; hdf5: one HDF5 file per output time "
       "(written by all ranks together) with an XDMF file each and the time "
       "series solution.xdmf (cells split into linear sub-cells, DG values "
-      "on both sides of a face kept).");
+      "on both sides of a face kept; 2D and 3D only).");
   }
 
 
@@ -34,8 +34,12 @@ namespace regolith::postprocess
   FieldFormat
   FieldOutput<dim>::parse_format(dealii::ParameterHandler &prm)
   {
-    return prm.get("Field format") == "hdf5" ? FieldFormat::hdf5 :
-                                               FieldFormat::vtu;
+    const bool hdf5 = prm.get("Field format") == "hdf5";
+    check_input(!hdf5 || dim > 1,
+                "Output/Field format",
+                "hdf5 needs Dimension = 2 or 3 (deal.II writes no 1D HDF5); "
+                "use vtu in 1D");
+    return hdf5 ? FieldFormat::hdf5 : FieldFormat::vtu;
   }
 
 

@@ -53,7 +53,7 @@ namespace regolith::postprocess
 
     FieldOutput(const std::string                          &directory,
                 std::shared_ptr<const eos::EquationOfState> eos,
-                FieldFormat                                 format);
+                FieldFormat format = FieldFormat::vtu);
 
     /// Writes the fields at @p time; the shock-capturing blending factor
     /// of each cell is added as cell data if given. Collective.
