@@ -69,12 +69,13 @@ namespace regolith::io
                                      " failed"));
     }
 
-    /// The step of a directory named checkpoint_SSSSSSSS, -1 otherwise.
+    /// The step of a directory named checkpoint_SSSSSSSS (8 or more
+    /// digits), -1 otherwise.
     long
     step_of(const std::string &name)
     {
       const std::string prefix = "checkpoint_";
-      if (name.size() != prefix.size() + 8 || name.rfind(prefix, 0) != 0 ||
+      if (name.size() < prefix.size() + 8 || name.rfind(prefix, 0) != 0 ||
           name.find_first_not_of("0123456789", prefix.size()) !=
             std::string::npos)
         return -1;
