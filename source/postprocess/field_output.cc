@@ -26,7 +26,8 @@ namespace regolith::postprocess
       "output time and solution.pvd; hdf5: one HDF5 file per output time "
       "(written by all ranks together) with an XDMF file each and the time "
       "series solution.xdmf (cells split into linear sub-cells, DG values "
-      "on both sides of a face kept; 2D and 3D only).");
+      "on both sides of a face kept; 2D and 3D only). The finite-volume "
+      "driver always writes vtu.");
   }
 
 
