@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <deal.II/distributed/tria_base.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping.h>
+
+#include <regolith/adaptivity/refinement_criterion.h>
+#include <regolith/dg/dg_operator.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace regolith::adaptivity
+{
+  /**
+   * Adaptive refinement and coarsening of the DG mesh (subsection "Mesh
+   * refinement"). Every `Interval` steps, the largest indicator of the
+   * chosen criteria flags cells: above `Refine threshold` for refinement,
+   * below `Coarsen threshold` for coarsening (or the top and bottom
+   * fractions of cells, `Strategy = fixed fraction`), within [Minimum
+   * level, Maximum level]. The mesh stays 2:1 balanced across vertices
+   * (p4est in 2D/3D, mesh smoothing in 1D) and conforming across periodic
+   * faces (where deal.II 9.4's MatrixFree is wrong on hanging faces): a cell
+   * whose periodic neighbour is finer is refined until both match. The DG
+   * solution moves to the new mesh by FE_DGQ prolongation (exact) and
+   * restriction (L2 projection), both conservative; the operator is then
+   * set up again and limited, since a transferred solution keeps each
+   * cell's mean but not necessarily positivity at the nodes. In 2D/3D
+   * p4est repartitions with cell weights (the DoFs per cell, which is what
+   * the matrix-free cost scales with); in 1D the mesh is a shared
+   * triangulation known on every rank, so every rank sets the same flags
+   * from the indicators of all cells, and the solution is transferred as a
+   * full vector. The flags depend on each cell's indicator only (or on
+   * global sorting), so the mesh does not depend on the number of ranks.
+   */
+  template <int dim>
+  class MeshAdaptation
+  {
+  public:
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    /**
+     * Reads "Mesh refinement"; @p global_refinements (of the Geometry) must
+     * lie in [Minimum level, Maximum level]. @p limiter is passed to
+     * criteria that use the shock capturing.
+     */
+    void
+    parse_parameters(dealii::ParameterHandler  &prm,
+                     const dg::LimiterSettings &limiter,
+                     unsigned int               global_refinements);
+
+    bool
+    enabled() const
+    {
+      return enable;
+    }
+
+    /// Whether to adapt after time step @p step.
+    bool
+    due(const unsigned int step) const
+    {
+      return enable && step % interval == 0;
+    }
+
+    /// Adaptations of the projected initial condition before the first step.
+    unsigned int
+    n_initial_cycles() const
+    {
+      return enable ? initial_cycles : 0;
+    }
+
+    /**
+     * One adaptation: flags, refines/coarsens @p tria, transfers
+     * @p solution, redistributes @p dof_handler, reinits and limits
+     * @p op. @p extra_levels (a refinement study's extra global
+     * refinements) shift the level limits. Returns whether the mesh
+     * changed; @p solution then has the operator's new layout.
+     */
+    bool
+    adapt(dealii::parallel::TriangulationBase<dim> &tria,
+          dealii::DoFHandler<dim>                  &dof_handler,
+          const dealii::Mapping<dim>               &mapping,
+          dg::DGOperatorBase<dim>                  &op,
+          const eos::EquationOfState               &eos,
+          dg::VectorType                           &solution,
+          unsigned int                              extra_levels) const;
+
+  private:
+    bool         enable           = false;
+    unsigned int interval         = 1;
+    unsigned int minimum_level    = 0;
+    unsigned int maximum_level    = 0;
+    unsigned int initial_cycles   = 0;
+    bool         fixed_fraction   = false;
+    double       refine_threshold = 0.5, coarsen_threshold = 0.1;
+    double       refine_fraction = 0.1, coarsen_fraction = 0.3;
+
+    std::vector<std::shared_ptr<const RefinementCriterion<dim>>> criteria;
+
+    /// The largest indicator of all criteria per locally owned cell.
+    dealii::Vector<float>
+    compute_indicator(const dealii::DoFHandler<dim> &dof_handler,
+                      const dealii::Mapping<dim>    &mapping,
+                      const dg::DGOperatorBase<dim> &op,
+                      const eos::EquationOfState    &eos,
+                      const dg::VectorType          &solution) const;
+
+    /// Sets the refine and coarsen flags; returns whether any is set.
+    bool
+    set_flags(dealii::parallel::TriangulationBase<dim> &tria,
+              dealii::Vector<float>                     indicator,
+              unsigned int                              extra_levels) const;
+  };
+} // namespace regolith::adaptivity

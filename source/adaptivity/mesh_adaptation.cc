@@ -1,0 +1,424 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#include <deal.II/base/array_view.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/quadrature_lib.h>
+
+#include <deal.II/distributed/grid_refinement.h>
+#include <deal.II/distributed/shared_tria.h>
+#include <deal.II/distributed/solution_transfer.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/grid_refinement.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/hp/fe_collection.h>
+#include <deal.II/numerics/solution_transfer.h>
+
+#include <regolith/adaptivity/mesh_adaptation.h>
+#include <regolith/base/exceptions.h>
+
+#include <algorithm>
+
+namespace regolith::adaptivity
+{
+  namespace
+  {
+    template <int dim>
+    bool
+    is_shared(const dealii::parallel::TriangulationBase<dim> &tria)
+    {
+      return dynamic_cast<const dealii::parallel::shared::Triangulation<dim> *>(
+               &tria) != nullptr;
+    }
+
+
+    /// The cells whose flags this rank sets: all of a shared mesh (every
+    /// rank must set the same), the owned ones of a distributed one.
+    template <int dim>
+    bool
+    sets_flags_of(
+      const dealii::parallel::TriangulationBase<dim>                  &tria,
+      const typename dealii::Triangulation<dim>::active_cell_iterator &cell)
+    {
+      return is_shared(tria) || cell->is_locally_owned();
+    }
+
+
+    /**
+     * Refines/coarsens by the flags set and moves @p solution (a vector of
+     * the old DoFHandler's layout) to the new mesh; on return it has the
+     * layout of the new DoFHandler (owned DoFs plus locally relevant
+     * ghosts). FE_DGQ's prolongation is exact and its restriction the L2
+     * projection, so every cell's mean over the same region is kept.
+     */
+    template <int dim>
+    void
+    execute_with_transfer(dealii::parallel::TriangulationBase<dim> &tria,
+                          dealii::DoFHandler<dim>                  &dof_handler,
+                          dg::VectorType                           &solution)
+    {
+      using namespace dealii;
+      const MPI_Comm                comm = tria.get_communicator();
+      const hp::FECollection<dim>   fe   = dof_handler.get_fe_collection();
+      const types::global_dof_index dofs_per_cell = fe[0].n_dofs_per_cell();
+
+      // Cell weights for p4est's repartitioning: the matrix-free work per
+      // cell scales with its number of DoFs.
+      boost::signals2::scoped_connection weights = tria.signals.weight.connect(
+        [dofs_per_cell](const typename Triangulation<dim>::cell_iterator &,
+                        const typename Triangulation<dim>::CellStatus) {
+          return static_cast<unsigned int>(dofs_per_cell);
+        });
+
+      tria.prepare_coarsening_and_refinement();
+      if (is_shared(tria))
+        {
+          // Every rank holds the whole 1D mesh: transfer a full copy.
+          Vector<double> old_values(dof_handler.n_dofs());
+          for (const auto i : solution.locally_owned_elements())
+            old_values[i] = solution(i);
+          Utilities::MPI::sum(
+            ArrayView<const double>(old_values.begin(), old_values.size()),
+            comm,
+            ArrayView<double>(old_values.begin(), old_values.size()));
+          dealii::SolutionTransfer<dim, Vector<double>> transfer(dof_handler);
+          transfer.prepare_for_coarsening_and_refinement(old_values);
+          tria.execute_coarsening_and_refinement();
+          dof_handler.distribute_dofs(fe);
+          Vector<double> new_values(dof_handler.n_dofs());
+          transfer.interpolate(old_values, new_values);
+          solution.reinit(dof_handler.locally_owned_dofs(), comm);
+          for (const auto i : solution.locally_owned_elements())
+            solution(i) = new_values[i];
+        }
+      else
+        {
+          parallel::distributed::SolutionTransfer<dim, dg::VectorType> transfer(
+            dof_handler);
+          solution.update_ghost_values();
+          transfer.prepare_for_coarsening_and_refinement(solution);
+          tria.execute_coarsening_and_refinement();
+          dof_handler.distribute_dofs(fe);
+          solution.reinit(dof_handler.locally_owned_dofs(),
+                          DoFTools::extract_locally_relevant_dofs(dof_handler),
+                          comm);
+          transfer.interpolate(solution);
+        }
+    }
+
+
+    /// Flags for refinement each cell whose periodic neighbour is finer;
+    /// returns whether any rank found one.
+    template <int dim>
+    bool
+    flag_periodic_mismatch(dealii::parallel::TriangulationBase<dim> &tria)
+    {
+      bool found = false;
+      for (const auto &cell : tria.active_cell_iterators())
+        if (sets_flags_of(tria, cell))
+          for (const unsigned int f : cell->face_indices())
+            if (cell->has_periodic_neighbor(f) &&
+                cell->periodic_neighbor(f)->has_children())
+              {
+                cell->clear_coarsen_flag();
+                cell->set_refine_flag();
+                found = true;
+              }
+      return dealii::Utilities::MPI::max(found ? 1 : 0,
+                                         tria.get_communicator()) == 1;
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  void
+  MeshAdaptation<dim>::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using namespace dealii;
+    prm.enter_subsection("Mesh refinement");
+    prm.declare_entry("Enable",
+                      "false",
+                      Patterns::Bool(),
+                      "Adapt the mesh during the run (DG driver).");
+    prm.declare_entry("Interval",
+                      "10",
+                      Patterns::Integer(1),
+                      "Time steps between adaptations (>= 1).");
+    prm.declare_entry("Minimum level",
+                      "0",
+                      Patterns::Integer(0, 20),
+                      "Coarsest refinement level of the coarse mesh "
+                      "(Geometry/Box/Subdivisions is level 0) that "
+                      "coarsening may reach; at most Geometry/Global "
+                      "refinements.");
+    prm.declare_entry("Maximum level",
+                      "0",
+                      Patterns::Integer(0, 20),
+                      "Finest refinement level; at least Geometry/Global "
+                      "refinements. A refinement study shifts both levels "
+                      "by its extra refinements.");
+    prm.declare_entry("Criteria",
+                      "density gradient",
+                      Patterns::MultipleSelection(refinement_criterion_names()),
+                      "Comma-separated refinement criteria; each gives an "
+                      "indicator in [0, 1] per cell, and the largest counts. "
+                      "density gradient, pressure gradient: Loehner's "
+                      "normalised second difference of the cell means; "
+                      "shock indicator: the shock-capturing blending factor "
+                      "over its maximum.");
+    prm.declare_entry("Strategy",
+                      "thresholds",
+                      Patterns::Selection("thresholds|fixed fraction"),
+                      "thresholds: refine cells whose indicator exceeds "
+                      "Refine threshold, coarsen those below Coarsen "
+                      "threshold; fixed fraction: refine the Refine fraction "
+                      "of cells with the largest indicators and coarsen the "
+                      "Coarsen fraction with the smallest.");
+    prm.declare_entry("Refine threshold",
+                      "0.5",
+                      Patterns::Double(0., 1.),
+                      "In [0, 1], above the Coarsen threshold.");
+    prm.declare_entry("Coarsen threshold",
+                      "0.1",
+                      Patterns::Double(0., 1.),
+                      "In [0, 1].");
+    prm.declare_entry("Refine fraction",
+                      "0.1",
+                      Patterns::Double(0., 1.),
+                      "Fraction of cells refined (fixed fraction), in "
+                      "[0, 1]; with the Coarsen fraction at most 1.");
+    prm.declare_entry("Coarsen fraction",
+                      "0.3",
+                      Patterns::Double(0., 1.),
+                      "Fraction of cells coarsened (fixed fraction).");
+    prm.declare_entry("Initial refinement cycles",
+                      "0",
+                      Patterns::Integer(0, 20),
+                      "Times the projected initial condition is adapted and "
+                      "projected again before the first step, 0 to 20.");
+    declare_refinement_criteria_parameters<dim>(prm);
+    prm.leave_subsection();
+  }
+
+
+
+  template <int dim>
+  void
+  MeshAdaptation<dim>::parse_parameters(dealii::ParameterHandler  &prm,
+                                        const dg::LimiterSettings &limiter,
+                                        const unsigned int global_refinements)
+  {
+    prm.enter_subsection("Mesh refinement");
+    enable            = prm.get_bool("Enable");
+    interval          = prm.get_integer("Interval");
+    minimum_level     = prm.get_integer("Minimum level");
+    maximum_level     = prm.get_integer("Maximum level");
+    fixed_fraction    = prm.get("Strategy") == "fixed fraction";
+    refine_threshold  = prm.get_double("Refine threshold");
+    coarsen_threshold = prm.get_double("Coarsen threshold");
+    refine_fraction   = prm.get_double("Refine fraction");
+    coarsen_fraction  = prm.get_double("Coarsen fraction");
+    initial_cycles    = prm.get_integer("Initial refinement cycles");
+    criteria.clear();
+    if (enable)
+      for (const auto &name :
+           dealii::Utilities::split_string_list(prm.get("Criteria"), ','))
+        criteria.push_back(
+          create_refinement_criterion<dim>(name, prm, limiter));
+    prm.leave_subsection();
+
+    if (!enable)
+      return;
+    check_input(!criteria.empty(),
+                "Mesh refinement/Criteria",
+                "name at least one of " + refinement_criterion_names());
+    check_input(minimum_level <= global_refinements,
+                "Mesh refinement/Minimum level",
+                "must not exceed Geometry/Global refinements (" +
+                  std::to_string(global_refinements) + ")");
+    check_input(maximum_level >= global_refinements,
+                "Mesh refinement/Maximum level",
+                "must be at least Geometry/Global refinements (" +
+                  std::to_string(global_refinements) + ")");
+    check_input(coarsen_threshold < refine_threshold,
+                "Mesh refinement/Coarsen threshold",
+                "must be below the Refine threshold");
+    check_input(refine_fraction + coarsen_fraction <= 1.,
+                "Mesh refinement/Coarsen fraction",
+                "Refine fraction + Coarsen fraction must be at most 1");
+  }
+
+
+
+  template <int dim>
+  dealii::Vector<float>
+  MeshAdaptation<dim>::compute_indicator(
+    const dealii::DoFHandler<dim> &dof_handler,
+    const dealii::Mapping<dim>    &mapping,
+    const dg::DGOperatorBase<dim> &op,
+    const eos::EquationOfState    &eos,
+    const dg::VectorType          &solution) const
+  {
+    using namespace dealii;
+    using Mean       = typename AdaptationContext<dim>::Mean;
+    const auto &tria = dof_handler.get_triangulation();
+
+    // Mean conserved state of each owned cell (Gauss rule exact for the
+    // polynomial), then of the ghost cells from their owners.
+    std::vector<Mean>           means(tria.n_active_cells(), Mean{});
+    const QGauss<dim>           quadrature(dof_handler.get_fe().degree + 1);
+    FEValues<dim>               fe_values(mapping,
+                            dof_handler.get_fe(),
+                            quadrature,
+                            update_values | update_JxW_values);
+    std::vector<Vector<double>> values(quadrature.size(),
+                                       Vector<double>(dim + 2));
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          fe_values.get_function_values(solution, values);
+          Mean  &mean   = means[cell->active_cell_index()];
+          double volume = 0.;
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              for (unsigned int c = 0; c < dim + 2; ++c)
+                mean[c] += values[q][c] * fe_values.JxW(q);
+              volume += fe_values.JxW(q);
+            }
+          for (auto &m : mean)
+            m /= volume;
+        }
+    const auto &parallel_tria =
+      dynamic_cast<const parallel::TriangulationBase<dim> &>(tria);
+    if (is_shared(parallel_tria))
+      {
+        const ArrayView<double> all(means.empty() ? nullptr : means[0].data(),
+                              means.size() * (dim + 2));
+        Utilities::MPI::sum(ArrayView<const double>(all.data(), all.size()),
+                            tria.get_communicator(),
+                            all);
+      }
+    else
+      GridTools::exchange_cell_data_to_ghosts<Mean, DoFHandler<dim>>(
+        dof_handler,
+        [&](const typename DoFHandler<dim>::active_cell_iterator &cell) {
+          return std_cxx17::optional<Mean>(means[cell->active_cell_index()]);
+        },
+        [&](const typename DoFHandler<dim>::active_cell_iterator &cell,
+            const Mean &mean) { means[cell->active_cell_index()] = mean; });
+
+    const AdaptationContext<dim> context{mapping,
+                                         dof_handler,
+                                         solution,
+                                         op,
+                                         eos,
+                                         means};
+    Vector<float> indicator(tria.n_active_cells()), one(tria.n_active_cells());
+    for (const auto &criterion : criteria)
+      {
+        one = 0.f;
+        criterion->compute(context, one);
+        for (unsigned int i = 0; i < indicator.size(); ++i)
+          indicator[i] = std::max(indicator[i], one[i]);
+      }
+    return indicator;
+  }
+
+
+
+  template <int dim>
+  bool
+  MeshAdaptation<dim>::set_flags(dealii::parallel::TriangulationBase<dim> &tria,
+                                 dealii::Vector<float> indicator,
+                                 const unsigned int    extra_levels) const
+  {
+    using namespace dealii;
+    const MPI_Comm comm = tria.get_communicator();
+    if (is_shared(tria))
+      {
+        // Owners' indicators to every rank, so all set the same flags.
+        const ArrayView<float> all(indicator.begin(), indicator.size());
+        Utilities::MPI::sum(ArrayView<const float>(all.data(), all.size()),
+                            comm,
+                            all);
+      }
+
+    if (!fixed_fraction)
+      {
+        for (const auto &cell : tria.active_cell_iterators())
+          if (sets_flags_of(tria, cell))
+            {
+              const float e = indicator[cell->active_cell_index()];
+              if (e > refine_threshold)
+                cell->set_refine_flag();
+              else if (e < coarsen_threshold)
+                cell->set_coarsen_flag();
+            }
+      }
+    else if (is_shared(tria))
+      GridRefinement::refine_and_coarsen_fixed_number(tria,
+                                                      indicator,
+                                                      refine_fraction,
+                                                      coarsen_fraction);
+    else
+      parallel::distributed::GridRefinement::refine_and_coarsen_fixed_number(
+        dynamic_cast<parallel::distributed::Triangulation<dim> &>(tria),
+        indicator,
+        refine_fraction,
+        coarsen_fraction);
+
+    bool any = false;
+    for (const auto &cell : tria.active_cell_iterators())
+      if (sets_flags_of(tria, cell))
+        {
+          if (cell->level() >= int(maximum_level + extra_levels))
+            cell->clear_refine_flag();
+          if (cell->level() <= int(minimum_level + extra_levels))
+            cell->clear_coarsen_flag();
+          any = any || cell->refine_flag_set() || cell->coarsen_flag_set();
+        }
+    return Utilities::MPI::max(any ? 1 : 0, comm) == 1;
+  }
+
+
+
+  template <int dim>
+  bool
+  MeshAdaptation<dim>::adapt(dealii::parallel::TriangulationBase<dim> &tria,
+                             dealii::DoFHandler<dim>    &dof_handler,
+                             const dealii::Mapping<dim> &mapping,
+                             dg::DGOperatorBase<dim>    &op,
+                             const eos::EquationOfState &eos,
+                             dg::VectorType             &solution,
+                             const unsigned int          extra_levels) const
+  {
+    solution.update_ghost_values();
+    const auto indicator =
+      compute_indicator(dof_handler, mapping, op, eos, solution);
+    solution.zero_out_ghost_values();
+    if (!set_flags(tria, indicator, extra_levels))
+      return false;
+
+    execute_with_transfer(tria, dof_handler, solution);
+    // p4est balances across periodic faces but lets them hang; refine the
+    // coarser side until every periodic face is conforming again.
+    for (unsigned int pass = 0; pass < 40 && flag_periodic_mismatch(tria);
+         ++pass)
+      execute_with_transfer(tria, dof_handler, solution);
+
+    op.reinit(mapping, dof_handler);
+    dg::VectorType transferred;
+    transferred.swap(solution);
+    op.initialize_vector(solution);
+    solution.copy_locally_owned_data_from(transferred);
+    op.limit(solution);
+    return true;
+  }
+
+  template class MeshAdaptation<1>;
+  template class MeshAdaptation<2>;
+  template class MeshAdaptation<3>;
+} // namespace regolith::adaptivity
