@@ -134,6 +134,8 @@ namespace regolith::drivers
                       "If > 0, the study fails unless the error on the "
                       "finest level is at most this.");
     prm.leave_subsection();
+
+    adaptivity::MeshAdaptation<dim>::declare_parameters(prm);
   }
 
 
@@ -162,6 +164,7 @@ namespace regolith::drivers
     prm.enter_subsection("Output");
     line_probe.parse_parameters(prm, "Output");
     prm.leave_subsection();
+    adaptation.parse_parameters(prm, limiter, geometry.global_refinements);
 
     check_input(!run_settings.wants("errors") || problem.solution->is_exact(),
                 "Output/Report",
@@ -183,7 +186,8 @@ namespace regolith::drivers
     // Mesh, DG space and operator.
     mesh::BoxGeometry<dim> box = geometry;
     box.global_refinements += extra_refinements;
-    const auto      tria = box.create_triangulation(comm, problem.periodic);
+    const auto tria =
+      box.create_triangulation(comm, problem.periodic, adaptation.enabled());
     MappingQ1<dim>  mapping;
     FESystem<dim>   fe(FE_DGQ<dim>(degree), dim + 2);
     DoFHandler<dim> dof_handler(*tria);
@@ -218,6 +222,32 @@ namespace regolith::drivers
     problem::ConservedStateFunction<dim> initial(problem.solution, eos, 0.);
     op->project(initial, solution);
     op->limit(solution);
+
+    // Mesh adaptation (adaptivity/mesh_adaptation.h): after it, the
+    // integrator's vectors follow the new layout.
+    double     dof_steps = 0.; // sum of n_dofs over the steps (throughput)
+    const auto adapt     = [&]() {
+      if (!adaptation.adapt(*tria,
+                            dof_handler,
+                            mapping,
+                            *op,
+                            *eos,
+                            solution,
+                            extra_refinements))
+        return false;
+      integrator.reinit(solution);
+      return true;
+    };
+    for (unsigned int c = 0; c < adaptation.n_initial_cycles(); ++c)
+      if (adapt())
+        {
+          op->project(initial, solution);
+          op->limit(solution);
+          log.message("Initial adaptation " + std::to_string(c + 1) + ": " +
+                      std::to_string(tria->n_global_active_cells()) +
+                      " cells, " + std::to_string(dof_handler.n_dofs()) +
+                      " DoFs");
+        }
 
     std::unique_ptr<postprocess::FieldOutput<dim>>    fields;
     std::unique_ptr<postprocess::StatisticsFile<dim>> statistics;
@@ -256,7 +286,11 @@ namespace regolith::drivers
       op->compute_integrals(solution);
     write_outputs(solution, 0., initial_integrals);
     if (statistics)
-      statistics->write(0, 0., 0., initial_integrals);
+      statistics->write(0,
+                        0.,
+                        0.,
+                        initial_integrals,
+                        tria->n_global_active_cells());
 
     // Time loop.
     double       time = 0., dt = 0.;
@@ -292,11 +326,16 @@ namespace regolith::drivers
         stepping_timer.stop();
         time += dt;
         ++step;
+        dof_steps += dof_handler.n_dofs();
 
         const bool output_now = time >= next_output * (1. - 1e-12);
         if (statistics &&
             (step % run_settings.statistics_interval == 0 || output_now))
-          statistics->write(step, time, dt, op->compute_integrals(solution));
+          statistics->write(step,
+                            time,
+                            dt,
+                            op->compute_integrals(solution),
+                            tria->n_global_active_cells());
         if (output_now)
           {
             write_outputs(solution, time, op->compute_integrals(solution));
@@ -311,8 +350,11 @@ namespace regolith::drivers
                      dt,
                      run_settings.end_time,
                      wall_timer.wall_time(),
-                     result.n_dofs * result.n_rk_stages * double(step) /
-                       std::max(stepping_timer.wall_time(), 1e-30));
+                     dof_steps * result.n_rk_stages /
+                       std::max(stepping_timer.wall_time(), 1e-30),
+                     adaptation.enabled() ? tria->n_global_active_cells() : 0);
+        if (adaptation.due(step) && time < run_settings.end_time * (1. - 1e-12))
+          adapt();
       }
     if (time < run_settings.end_time * (1. - 1e-12))
       {
@@ -326,7 +368,9 @@ namespace regolith::drivers
     result.n_steps            = step;
     result.final_time         = time;
     result.time_stepping_time = stepping_timer.wall_time();
-    result.throughput = result.n_dofs * double(result.n_rk_stages) * step /
+    result.n_cells            = tria->n_global_active_cells();
+    result.n_dofs             = dof_handler.n_dofs();
+    result.throughput         = dof_steps * result.n_rk_stages /
                         std::max(result.time_stepping_time, 1e-30);
     result.mass_change =
       relative_change(initial_integrals.mass, final_integrals.mass);
@@ -351,6 +395,8 @@ namespace regolith::drivers
     if (run_settings.wants("statistics"))
       for (const auto &line : statistics_lines)
         log.report(line);
+    if (run_settings.wants("statistics") && adaptation.enabled())
+      log.report("final mesh: " + std::to_string(result.n_cells) + " cells");
     return result;
   }
 

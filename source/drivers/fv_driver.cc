@@ -155,7 +155,7 @@ namespace regolith::drivers
       solver.compute_integrals();
     write_outputs(0., initial_integrals);
     if (statistics)
-      statistics->write(0, 0., 0., initial_integrals);
+      statistics->write(0, 0., 0., initial_integrals, result.n_cells);
 
     const double end_time        = settings.end_time;
     const double output_interval = settings.output_interval;
@@ -200,7 +200,11 @@ namespace regolith::drivers
         const bool output_now = time >= next_output * (1. - 1e-12);
         if (statistics &&
             (step % settings.statistics_interval == 0 || output_now))
-          statistics->write(step, time, dt, solver.compute_integrals());
+          statistics->write(step,
+                            time,
+                            dt,
+                            solver.compute_integrals(),
+                            result.n_cells);
         if (output_now)
           {
             write_outputs(time, solver.compute_integrals());

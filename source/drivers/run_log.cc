@@ -38,12 +38,13 @@ namespace regolith::drivers
 
 
   void
-  RunLog::progress(const unsigned int step,
-                   const double       time,
-                   const double       dt,
-                   const double       end_time,
-                   const double       wall_time,
-                   const double       throughput)
+  RunLog::progress(const unsigned int       step,
+                   const double             time,
+                   const double             dt,
+                   const double             end_time,
+                   const double             wall_time,
+                   const double             throughput,
+                   const unsigned long long n_cells)
   {
     if (!root || quiet)
       return;
@@ -54,7 +55,7 @@ namespace regolith::drivers
     const double percent = 100. * time / end_time;
     const double eta = time > 0. ? wall_time * (end_time - time) / time : 0.;
     std::printf("step %7u  t = %.6e (%5.1f%%)  dt = %.3e  wall %7.1f s  ETA "
-                "%7.1f s  %.3e DoF*stages/s\n",
+                "%7.1f s  %.3e DoF*stages/s",
                 step,
                 time,
                 percent,
@@ -62,6 +63,9 @@ namespace regolith::drivers
                 wall_time,
                 eta,
                 throughput);
+    if (n_cells > 0)
+      std::printf("  %llu cells", n_cells);
+    std::printf("\n");
     std::fflush(stdout);
   }
 

@@ -121,20 +121,27 @@ namespace regolith::mesh
 
   template <int dim>
   std::unique_ptr<dealii::parallel::TriangulationBase<dim>>
-  BoxGeometry<dim>::create_triangulation(
-    MPI_Comm                     comm,
-    const std::array<bool, dim> &periodic) const
+  BoxGeometry<dim>::create_triangulation(MPI_Comm                     comm,
+                                         const std::array<bool, dim> &periodic,
+                                         const bool adaptive) const
   {
     using namespace dealii;
+    // An adaptive mesh is kept 2:1 balanced across vertices, not only
+    // faces, so that a cell's neighbourhood spans at most two levels.
+    const auto smoothing =
+      adaptive ? Triangulation<dim>::limit_level_difference_at_vertices :
+                 Triangulation<dim>::none;
     std::unique_ptr<parallel::TriangulationBase<dim>> tria;
     if constexpr (dim == 1)
       tria = std::make_unique<parallel::shared::Triangulation<dim>>(
         comm,
-        Triangulation<dim>::none,
+        smoothing,
         false,
         parallel::shared::Triangulation<dim>::partition_zorder);
     else
-      tria = std::make_unique<parallel::distributed::Triangulation<dim>>(comm);
+      tria =
+        std::make_unique<parallel::distributed::Triangulation<dim>>(comm,
+                                                                    smoothing);
 
     GridGenerator::subdivided_hyper_rectangle(*tria,
                                               subdivisions,

@@ -12,7 +12,7 @@ namespace regolith::postprocess
       return;
     out.open(file_name);
     out << "step,time,dt,mass,momentum_x,momentum_y,momentum_z,energy,"
-           "min_density,max_density,min_pressure,max_pressure\n";
+           "min_density,max_density,min_pressure,max_pressure,n_cells\n";
     out.precision(12);
   }
 
@@ -22,14 +22,16 @@ namespace regolith::postprocess
   StatisticsFile<dim>::write(const unsigned int                step,
                              const double                      time,
                              const double                      dt,
-                             const dg::SolutionIntegrals<dim> &s)
+                             const dg::SolutionIntegrals<dim> &s,
+                             const unsigned long long          n_cells)
   {
     if (!out.is_open())
       return;
     out << step << ',' << time << ',' << dt << ',' << s.mass << ','
         << s.momentum[0] << ',' << s.momentum[1] << ',' << s.momentum[2] << ','
         << s.energy << ',' << s.min_density << ',' << s.max_density << ','
-        << s.min_pressure << ',' << s.max_pressure << std::endl;
+        << s.min_pressure << ',' << s.max_pressure << ',' << n_cells
+        << std::endl;
   }
 
   template class StatisticsFile<1>;

@@ -5,6 +5,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <regolith/adaptivity/mesh_adaptation.h>
 #include <regolith/dg/time_integrator.h>
 #include <regolith/drivers/run_result.h>
 #include <regolith/drivers/run_settings.h>
@@ -28,7 +29,8 @@ namespace regolith::drivers
   {
   public:
     /// Declares Discretization, Time stepping, Output, Geometry,
-    /// Initial conditions, Boundary conditions and Refinement study.
+    /// Initial conditions, Boundary conditions, Refinement study and Mesh
+    /// refinement.
     static void
     declare_parameters(dealii::ParameterHandler &prm);
 
@@ -61,5 +63,8 @@ namespace regolith::drivers
     dg::LimiterSettings    limiter;
     dg::TimeSteppingScheme scheme;
     RunSettings            run_settings;
+
+    /// Adaptive mesh refinement (subsection Mesh refinement).
+    adaptivity::MeshAdaptation<dim> adaptation;
   };
 } // namespace regolith::drivers

@@ -11,7 +11,8 @@ namespace regolith::drivers
   /**
    * Terminal output of a run, on rank 0 only: a set-up banner, progress
    * lines (step, time, dt, % of end time, ETA, DoF·stages/s) about every
-   * two seconds, and report lines. In quiet mode only report lines appear.
+   * two seconds (with the number of cells if given, for adaptive meshes), and
+   * report lines. In quiet mode only report lines appear.
    */
   class RunLog
   {
@@ -28,12 +29,13 @@ namespace regolith::drivers
            const std::string &boundaries) const;
 
     void
-    progress(unsigned int step,
-             double       time,
-             double       dt,
-             double       end_time,
-             double       wall_time,
-             double       throughput);
+    progress(unsigned int       step,
+             double             time,
+             double             dt,
+             double             end_time,
+             double             wall_time,
+             double             throughput,
+             unsigned long long n_cells = 0);
 
     void
     finish(unsigned int n_steps, double wall_time, double throughput) const;

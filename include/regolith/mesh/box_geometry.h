@@ -33,11 +33,15 @@ namespace regolith::mesh
 
     /**
      * A p4est triangulation in 2D/3D, a shared one in 1D (p4est has no 1D),
-     * with the given directions periodic.
+     * with the given directions periodic. If @p adaptive, the mesh is kept
+     * 2:1 balanced across vertices in later refinements (mesh smoothing
+     * limit_level_difference_at_vertices, which p4est enforces by its
+     * corner balance).
      */
     std::unique_ptr<dealii::parallel::TriangulationBase<dim>>
     create_triangulation(MPI_Comm                     comm,
-                         const std::array<bool, dim> &periodic) const;
+                         const std::array<bool, dim> &periodic,
+                         bool                         adaptive = false) const;
 
     dealii::Point<dim>        lower, upper;
     std::vector<unsigned int> subdivisions;

@@ -14,7 +14,8 @@ namespace regolith::postprocess
   /**
    * statistics.csv, one row every few steps: step,time,dt,mass,momentum_x,
    * momentum_y,momentum_z,energy,min_density,max_density,min_pressure,
-   * max_pressure. Written by rank 0, flushed at every row so that a killed
+   * max_pressure,n_cells (active cells, which change on an adaptive
+   * mesh). Written by rank 0, flushed at every row so that a killed
    * run keeps its history.
    */
   template <int dim>
@@ -27,7 +28,8 @@ namespace regolith::postprocess
     write(unsigned int                      step,
           double                            time,
           double                            dt,
-          const dg::SolutionIntegrals<dim> &s);
+          const dg::SolutionIntegrals<dim> &s,
+          unsigned long long                n_cells);
 
   private:
     std::ofstream out;
