@@ -15,6 +15,7 @@
 #include <deal.II/hp/fe_collection.h>
 #include <deal.II/numerics/solution_transfer.h>
 
+#include <regolith/adaptivity/line_mesh_adaptation.h>
 #include <regolith/adaptivity/mesh_adaptation.h>
 #include <regolith/base/exceptions.h>
 
@@ -33,24 +34,28 @@ namespace regolith::adaptivity
     }
 
 
-    /// The cells whose flags this rank sets: all of a shared mesh (every
-    /// rank must set the same), the owned ones of a distributed one.
+    /// The cells whose flags this rank sets: the owned ones of a p4est
+    /// mesh, all of a serial one (the 1D shadow mesh, which every rank
+    /// holds and flags alike).
     template <int dim>
     bool
     sets_flags_of(
-      const dealii::parallel::TriangulationBase<dim>                  &tria,
+      const dealii::Triangulation<dim>                                &tria,
       const typename dealii::Triangulation<dim>::active_cell_iterator &cell)
     {
-      return is_shared(tria) || cell->is_locally_owned();
+      return dynamic_cast<
+               const dealii::parallel::distributed::Triangulation<dim> *>(
+               &tria) == nullptr ||
+             cell->is_locally_owned();
     }
 
 
     /**
-     * Refines/coarsens by the flags set and moves @p solution (a vector of
-     * the old DoFHandler's layout) to the new mesh; on return it has the
-     * layout of the new DoFHandler (owned DoFs plus locally relevant
-     * ghosts). FE_DGQ's prolongation is exact and its restriction the L2
-     * projection, so every cell's mean over the same region is kept.
+     * Refines/coarsens a p4est mesh by the flags set and moves @p solution
+     * (a vector of the old DoFHandler's layout) to the new mesh; on return
+     * it has the layout of the new DoFHandler (owned DoFs plus locally
+     * relevant ghosts). FE_DGQ's prolongation is exact and its restriction
+     * the L2 projection, so every cell's mean over the same region is kept.
      */
     template <int dim>
     void
@@ -72,39 +77,18 @@ namespace regolith::adaptivity
         });
 
       tria.prepare_coarsening_and_refinement();
-      if (is_shared(tria))
-        {
-          // Every rank holds the whole 1D mesh: transfer a full copy.
-          Vector<double> old_values(dof_handler.n_dofs());
-          for (const auto i : solution.locally_owned_elements())
-            old_values[i] = solution(i);
-          Utilities::MPI::sum(
-            ArrayView<const double>(old_values.begin(), old_values.size()),
-            comm,
-            ArrayView<double>(old_values.begin(), old_values.size()));
-          dealii::SolutionTransfer<dim, Vector<double>> transfer(dof_handler);
-          transfer.prepare_for_coarsening_and_refinement(old_values);
-          tria.execute_coarsening_and_refinement();
-          dof_handler.distribute_dofs(fe);
-          Vector<double> new_values(dof_handler.n_dofs());
-          transfer.interpolate(old_values, new_values);
-          solution.reinit(dof_handler.locally_owned_dofs(), comm);
-          for (const auto i : solution.locally_owned_elements())
-            solution(i) = new_values[i];
-        }
-      else
-        {
-          parallel::distributed::SolutionTransfer<dim, dg::VectorType> transfer(
-            dof_handler);
-          solution.update_ghost_values();
-          transfer.prepare_for_coarsening_and_refinement(solution);
-          tria.execute_coarsening_and_refinement();
-          dof_handler.distribute_dofs(fe);
-          solution.reinit(dof_handler.locally_owned_dofs(),
-                          DoFTools::extract_locally_relevant_dofs(dof_handler),
-                          comm);
-          transfer.interpolate(solution);
-        }
+      {
+        parallel::distributed::SolutionTransfer<dim, dg::VectorType> transfer(
+          dof_handler);
+        solution.update_ghost_values();
+        transfer.prepare_for_coarsening_and_refinement(solution);
+        tria.execute_coarsening_and_refinement();
+        dof_handler.distribute_dofs(fe);
+        solution.reinit(dof_handler.locally_owned_dofs(),
+                        DoFTools::extract_locally_relevant_dofs(dof_handler),
+                        comm);
+        transfer.interpolate(solution);
+      }
     }
 
 
@@ -206,10 +190,12 @@ namespace regolith::adaptivity
 
   template <int dim>
   void
-  MeshAdaptation<dim>::parse_parameters(dealii::ParameterHandler  &prm,
-                                        const dg::LimiterSettings &limiter,
-                                        const unsigned int global_refinements)
+  MeshAdaptation<dim>::parse_parameters(dealii::ParameterHandler     &prm,
+                                        const dg::LimiterSettings    &limiter,
+                                        const mesh::BoxGeometry<dim> &box)
   {
+    geometry                              = box;
+    const unsigned int global_refinements = box.global_refinements;
     prm.enter_subsection("Mesh refinement");
     enable            = prm.get_bool("Enable");
     interval          = prm.get_integer("Interval");
@@ -296,7 +282,7 @@ namespace regolith::adaptivity
     if (is_shared(parallel_tria))
       {
         const ArrayView<double> all(means.empty() ? nullptr : means[0].data(),
-                              means.size() * (dim + 2));
+                                    means.size() * (dim + 2));
         Utilities::MPI::sum(ArrayView<const double>(all.data(), all.size()),
                             tria.get_communicator(),
                             all);
@@ -331,21 +317,13 @@ namespace regolith::adaptivity
 
   template <int dim>
   bool
-  MeshAdaptation<dim>::set_flags(dealii::parallel::TriangulationBase<dim> &tria,
-                                 dealii::Vector<float> indicator,
-                                 const unsigned int    extra_levels) const
+  MeshAdaptation<dim>::set_flags(dealii::Triangulation<dim>  &tria,
+                                 const dealii::Vector<float> &indicator,
+                                 const unsigned int extra_levels) const
   {
     using namespace dealii;
-    const MPI_Comm comm = tria.get_communicator();
-    if (is_shared(tria))
-      {
-        // Owners' indicators to every rank, so all set the same flags.
-        const ArrayView<float> all(indicator.begin(), indicator.size());
-        Utilities::MPI::sum(ArrayView<const float>(all.data(), all.size()),
-                            comm,
-                            all);
-      }
-
+    auto *const distributed =
+      dynamic_cast<parallel::distributed::Triangulation<dim> *>(&tria);
     if (!fixed_fraction)
       {
         for (const auto &cell : tria.active_cell_iterators())
@@ -358,17 +336,17 @@ namespace regolith::adaptivity
                 cell->set_coarsen_flag();
             }
       }
-    else if (is_shared(tria))
+    else if (distributed)
+      parallel::distributed::GridRefinement::refine_and_coarsen_fixed_number(
+        *distributed,
+        indicator,
+        refine_fraction,
+        coarsen_fraction);
+    else
       GridRefinement::refine_and_coarsen_fixed_number(tria,
                                                       indicator,
                                                       refine_fraction,
                                                       coarsen_fraction);
-    else
-      parallel::distributed::GridRefinement::refine_and_coarsen_fixed_number(
-        dynamic_cast<parallel::distributed::Triangulation<dim> &>(tria),
-        indicator,
-        refine_fraction,
-        coarsen_fraction);
 
     bool any = false;
     for (const auto &cell : tria.active_cell_iterators())
@@ -380,7 +358,9 @@ namespace regolith::adaptivity
             cell->clear_coarsen_flag();
           any = any || cell->refine_flag_set() || cell->coarsen_flag_set();
         }
-    return Utilities::MPI::max(any ? 1 : 0, comm) == 1;
+    return distributed ?
+             Utilities::MPI::max(any ? 1 : 0, tria.get_communicator()) == 1 :
+             any;
   }
 
 
@@ -395,19 +375,47 @@ namespace regolith::adaptivity
                              dg::VectorType             &solution,
                              const unsigned int          extra_levels) const
   {
+    using namespace dealii;
     solution.update_ghost_values();
-    const auto indicator =
-      compute_indicator(dof_handler, mapping, op, eos, solution);
+    auto indicator = compute_indicator(dof_handler, mapping, op, eos, solution);
     solution.zero_out_ghost_values();
-    if (!set_flags(tria, indicator, extra_levels))
-      return false;
 
-    execute_with_transfer(tria, dof_handler, solution);
-    // p4est balances across periodic faces but lets them hang; refine the
-    // coarser side until every periodic face is conforming again.
-    for (unsigned int pass = 0; pass < 40 && flag_periodic_mismatch(tria);
-         ++pass)
-      execute_with_transfer(tria, dof_handler, solution);
+    if (is_shared(tria))
+      {
+        if constexpr (dim == 1)
+          {
+            // Owners' indicators to every rank, so all set the same flags.
+            const ArrayView<float> all(indicator.begin(), indicator.size());
+            Utilities::MPI::sum(ArrayView<const float>(all.data(), all.size()),
+                                tria.get_communicator(),
+                                all);
+            if (!adapt_line_mesh(geometry,
+                                 tria,
+                                 dof_handler,
+                                 solution,
+                                 indicator,
+                                 [&](Triangulation<1>    &shadow,
+                                     const Vector<float> &shadow_indicator) {
+                                   return set_flags(shadow,
+                                                    shadow_indicator,
+                                                    extra_levels);
+                                 }))
+              return false;
+          }
+        else
+          AssertThrow(false, ExcMessage("shared meshes are used in 1D only"));
+      }
+    else
+      {
+        if (!set_flags(tria, indicator, extra_levels))
+          return false;
+        execute_with_transfer(tria, dof_handler, solution);
+        // p4est balances across periodic faces but lets them hang; refine
+        // the coarser side until every periodic face is conforming again.
+        for (unsigned int pass = 0; pass < 40 && flag_periodic_mismatch(tria);
+             ++pass)
+          execute_with_transfer(tria, dof_handler, solution);
+      }
 
     op.reinit(mapping, dof_handler);
     dg::VectorType transferred;

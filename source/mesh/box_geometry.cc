@@ -68,6 +68,14 @@ namespace regolith::mesh
     prm.enter_subsection("Geometry");
     global_refinements = prm.get_integer("Global refinements");
     local_refinements  = prm.get_integer("Local refinements");
+    // Measured: in 1D, deal.II 9.4's MatrixFree loses mass at faces between
+    // cells of different levels (Sod with a locally refined box).
+    check_input(dim > 1 || local_refinements == 0,
+                "Geometry/Local refinements",
+                "must be 0 in 1D: deal.II 9.4's MatrixFree gives wrong "
+                "fluxes between 1D cells of different refinement levels "
+                "(adaptive 1D meshes, Mesh refinement, are kept flat "
+                "instead)");
     {
       const auto corners =
         dealii::Utilities::split_string_list(prm.get("Local refinement box"),

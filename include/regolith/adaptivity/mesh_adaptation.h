@@ -10,6 +10,7 @@
 
 #include <regolith/adaptivity/refinement_criterion.h>
 #include <regolith/dg/dg_operator.h>
+#include <regolith/mesh/box_geometry.h>
 
 #include <memory>
 #include <string>
@@ -26,7 +27,9 @@ namespace regolith::adaptivity
    * level, Maximum level]. The mesh stays 2:1 balanced across vertices
    * (p4est in 2D/3D, mesh smoothing in 1D) and conforming across periodic
    * faces (where deal.II 9.4's MatrixFree is wrong on hanging faces): a cell
-   * whose periodic neighbour is finer is refined until both match. The DG
+   * whose periodic neighbour is finer is refined until both match. In 1D
+   * the mesh is kept flat (line_mesh_adaptation.h), since MatrixFree is
+   * wrong between 1D cells of different levels. The DG
    * solution moves to the new mesh by FE_DGQ prolongation (exact) and
    * restriction (L2 projection), both conservative; the operator is then
    * set up again and limited, since a transferred solution keeps each
@@ -34,9 +37,9 @@ namespace regolith::adaptivity
    * p4est repartitions with cell weights (the DoFs per cell, which is what
    * the matrix-free cost scales with); in 1D the mesh is a shared
    * triangulation known on every rank, so every rank sets the same flags
-   * from the indicators of all cells, and the solution is transferred as a
-   * full vector. The flags depend on each cell's indicator only (or on
-   * global sorting), so the mesh does not depend on the number of ranks.
+   * from the indicators of all cells and transfers the full solution. The flags
+   * depend on each cell's indicator only (or on global sorting), so the mesh
+   * does not depend on the number of ranks.
    */
   template <int dim>
   class MeshAdaptation
@@ -46,14 +49,15 @@ namespace regolith::adaptivity
     declare_parameters(dealii::ParameterHandler &prm);
 
     /**
-     * Reads "Mesh refinement"; @p global_refinements (of the Geometry) must
-     * lie in [Minimum level, Maximum level]. @p limiter is passed to
-     * criteria that use the shock capturing.
+     * Reads "Mesh refinement"; the Geometry's global refinements must lie
+     * in [Minimum level, Maximum level] (the box's coarse mesh is also the
+     * root of the 1D shadow hierarchy). @p limiter is passed to criteria
+     * that use the shock capturing.
      */
     void
-    parse_parameters(dealii::ParameterHandler  &prm,
-                     const dg::LimiterSettings &limiter,
-                     unsigned int               global_refinements);
+    parse_parameters(dealii::ParameterHandler     &prm,
+                     const dg::LimiterSettings    &limiter,
+                     const mesh::BoxGeometry<dim> &geometry);
 
     bool
     enabled() const
@@ -101,6 +105,8 @@ namespace regolith::adaptivity
     double       refine_threshold = 0.5, coarsen_threshold = 0.1;
     double       refine_fraction = 0.1, coarsen_fraction = 0.3;
 
+    mesh::BoxGeometry<dim> geometry;
+
     std::vector<std::shared_ptr<const RefinementCriterion<dim>>> criteria;
 
     /// The largest indicator of all criteria per locally owned cell.
@@ -111,10 +117,14 @@ namespace regolith::adaptivity
                       const eos::EquationOfState    &eos,
                       const dg::VectorType          &solution) const;
 
-    /// Sets the refine and coarsen flags; returns whether any is set.
+    /**
+     * Sets the refine and coarsen flags of the owned cells of a p4est mesh
+     * or of all cells of a serial one (the 1D shadow) from @p indicator
+     * (indexed by active_cell_index()); returns whether any is set.
+     */
     bool
-    set_flags(dealii::parallel::TriangulationBase<dim> &tria,
-              dealii::Vector<float>                     indicator,
-              unsigned int                              extra_levels) const;
+    set_flags(dealii::Triangulation<dim>  &tria,
+              const dealii::Vector<float> &indicator,
+              unsigned int                 extra_levels) const;
   };
 } // namespace regolith::adaptivity
