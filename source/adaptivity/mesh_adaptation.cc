@@ -151,7 +151,7 @@ namespace regolith::adaptivity
                       "density gradient, pressure gradient: Loehner's "
                       "normalised second difference of the cell means; "
                       "shock indicator: the shock-capturing blending factor "
-                      "over its maximum.");
+                      "over its maximum (degree >= 2).");
     prm.declare_entry("Strategy",
                       "thresholds",
                       Patterns::Selection("thresholds|fixed fraction"),
@@ -192,7 +192,8 @@ namespace regolith::adaptivity
   void
   MeshAdaptation<dim>::parse_parameters(dealii::ParameterHandler     &prm,
                                         const dg::LimiterSettings    &limiter,
-                                        const mesh::BoxGeometry<dim> &box)
+                                        const mesh::BoxGeometry<dim> &box,
+                                        const unsigned int            degree)
   {
     geometry                              = box;
     const unsigned int global_refinements = box.global_refinements;
@@ -212,7 +213,7 @@ namespace regolith::adaptivity
       for (const auto &name :
            dealii::Utilities::split_string_list(prm.get("Criteria"), ','))
         criteria.push_back(
-          create_refinement_criterion<dim>(name, prm, limiter));
+          create_refinement_criterion<dim>(name, prm, limiter, degree));
     prm.leave_subsection();
 
     if (!enable)

@@ -29,7 +29,8 @@ namespace regolith::adaptivity
   std::unique_ptr<RefinementCriterion<dim>>
   create_refinement_criterion(const std::string         &name,
                               dealii::ParameterHandler  &prm,
-                              const dg::LimiterSettings &limiter)
+                              const dg::LimiterSettings &limiter,
+                              const unsigned int         degree)
   {
     using Gradient = GradientCriterion<dim>;
     if (name == "density gradient")
@@ -41,7 +42,7 @@ namespace regolith::adaptivity
                                         prm,
                                         "Pressure gradient");
     if (name == "shock indicator")
-      return std::make_unique<ShockIndicatorCriterion<dim>>(limiter);
+      return std::make_unique<ShockIndicatorCriterion<dim>>(limiter, degree);
     check_input(false,
                 "Mesh refinement/Criteria",
                 "unknown criterion '" + name + "'; expected one of " +
@@ -49,13 +50,14 @@ namespace regolith::adaptivity
     return nullptr;
   }
 
-#define REGOLITH_INSTANTIATE(dim)                              \
-  template void declare_refinement_criteria_parameters<dim>(   \
-    dealii::ParameterHandler &);                               \
-  template std::unique_ptr<RefinementCriterion<dim>>           \
-  create_refinement_criterion<dim>(const std::string &,        \
-                                   dealii::ParameterHandler &, \
-                                   const dg::LimiterSettings &);
+#define REGOLITH_INSTANTIATE(dim)                               \
+  template void declare_refinement_criteria_parameters<dim>(    \
+    dealii::ParameterHandler &);                                \
+  template std::unique_ptr<RefinementCriterion<dim>>            \
+  create_refinement_criterion<dim>(const std::string &,         \
+                                   dealii::ParameterHandler &,  \
+                                   const dg::LimiterSettings &, \
+                                   unsigned int);
   REGOLITH_INSTANTIATE(1)
   REGOLITH_INSTANTIATE(2)
   REGOLITH_INSTANTIATE(3)

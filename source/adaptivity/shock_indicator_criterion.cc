@@ -7,9 +7,14 @@ namespace regolith::adaptivity
 {
   template <int dim>
   ShockIndicatorCriterion<dim>::ShockIndicatorCriterion(
-    const dg::LimiterSettings &limiter)
+    const dg::LimiterSettings &limiter,
+    const unsigned int         degree)
     : alpha_max(limiter.alpha_max)
   {
+    check_input(degree >= 2,
+                "Mesh refinement/Criteria",
+                "'shock indicator' needs Discretization/Polynomial degree "
+                ">= 2 (at degree 1 the modal indicator flags every cell)");
     check_input(limiter.shock_capturing && limiter.alpha_max > 0.,
                 "Mesh refinement/Criteria",
                 "'shock indicator' needs Shock capturing/Indicator blending "

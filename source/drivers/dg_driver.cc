@@ -164,7 +164,7 @@ namespace regolith::drivers
     prm.enter_subsection("Output");
     line_probe.parse_parameters(prm, "Output");
     prm.leave_subsection();
-    adaptation.parse_parameters(prm, limiter, geometry);
+    adaptation.parse_parameters(prm, limiter, geometry, degree);
 
     check_input(!run_settings.wants("errors") || problem.solution->is_exact(),
                 "Output/Report",

@@ -51,13 +51,14 @@ namespace regolith::adaptivity
     /**
      * Reads "Mesh refinement"; the Geometry's global refinements must lie
      * in [Minimum level, Maximum level] (the box's coarse mesh is also the
-     * root of the 1D shadow hierarchy). @p limiter is passed to criteria
-     * that use the shock capturing.
+     * root of the 1D shadow hierarchy). @p limiter and the polynomial @p degree
+     * are passed to criteria that use the shock capturing.
      */
     void
     parse_parameters(dealii::ParameterHandler     &prm,
                      const dg::LimiterSettings    &limiter,
-                     const mesh::BoxGeometry<dim> &geometry);
+                     const mesh::BoxGeometry<dim> &geometry,
+                     unsigned int                  degree);
 
     bool
     enabled() const

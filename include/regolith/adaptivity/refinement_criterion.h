@@ -81,12 +81,14 @@ namespace regolith::adaptivity
 
   /**
    * Builds the criterion @p name, reading its parameters (the caller stands
-   * inside "Mesh refinement"). @p limiter is needed by the shock indicator,
-   * which uses the blending factors of the shock capturing.
+   * inside "Mesh refinement"). @p limiter and the polynomial degree are needed
+   * by the shock indicator, which uses the blending factors of the shock
+   * capturing.
    */
   template <int dim>
   std::unique_ptr<RefinementCriterion<dim>>
   create_refinement_criterion(const std::string         &name,
                               dealii::ParameterHandler  &prm,
-                              const dg::LimiterSettings &limiter);
+                              const dg::LimiterSettings &limiter,
+                              unsigned int               degree);
 } // namespace regolith::adaptivity
