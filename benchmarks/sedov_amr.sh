@@ -3,7 +3,8 @@
 # level of the adaptive one): prints the shock radius at t = 1 of both
 # (radially averaged from the final fields, and along the diagonal line
 # probe; benchmarks/sedov_radius.py), the number of cells, and the ratios.
-# 'none' as the second argument only evaluates existing results. Usage: benchmarks/sedov_amr.sh [MPI ranks, default 1] [amr|uniform|both]
+# Usage: benchmarks/sedov_amr.sh [MPI ranks, default 1] [amr|uniform|both|none]
+# ('none' only evaluates existing results in benchmark_results/).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 ranks=${1:-1}
