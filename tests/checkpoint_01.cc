@@ -17,6 +17,8 @@
 //     <= 1e-12 relative to the largest value; statistics rows to 1e-10,
 //     relative, with round-off zeros such as a 1e-19 momentum counted as
 //     absolute differences).
+// Each case runs twice: on its fixed mesh and adaptively (Mesh refinement
+// every 4 steps, so that the mesh also changes at the checkpoint's step).
 #include <deal.II/base/mpi.h>
 
 #include <deal.II/dofs/dof_handler.h>
@@ -145,14 +147,30 @@ end
 )";
   }
 
+  /// Adaptation every 4 steps on density gradients.
+  std::string
+  adaptation_text(const int dim)
+  {
+    const unsigned int base = dim == 1 ? 6 : dim == 2 ? 2 : 0;
+    return "subsection Mesh refinement\n  set Enable = true\n"
+           "  set Interval = 4\n  set Criteria = density gradient\n"
+           "  set Minimum level = " +
+           std::to_string(base > 0 ? base - 1 : 0) +
+           "\n  set Maximum level = " + std::to_string(base + 1) +
+           "\n  set Refine threshold = 0.2\n  set Coarsen threshold = 0.05\n"
+           "end\n";
+  }
+
   /// The case with its output directory, step limit and checkpointing.
   std::string
   prm_text(const int          dim,
            const std::string &directory,
            const unsigned int max_steps,
-           const bool         resume)
+           const bool         resume,
+           const bool         adaptive)
   {
-    return case_text(dim) + "subsection Time stepping\n" +
+    return case_text(dim) + (adaptive ? adaptation_text(dim) : "") +
+           "subsection Time stepping\n" +
            "  set Maximum number of steps = " + std::to_string(max_steps) +
            "\nend\nsubsection Output\n  set Output directory = " + directory +
            "\n  set Screen output = quiet\nend\n" +
@@ -235,7 +253,7 @@ end
                                      degree,
                                      comm,
                                      false);
-    const auto            tria = checkpoint.create_triangulation();
+    const auto            tria = checkpoint.create_triangulation(false);
     FESystem<dim>         fe(FE_DGQ<dim>(degree), dim + 2);
     DoFHandler<dim>       dof_handler(*tria);
     dof_handler.distribute_dofs(fe);
@@ -347,21 +365,22 @@ end
 
   template <int dim>
   void
-  same_ranks()
+  same_ranks(const bool adaptive)
   {
-    const MPI_Comm comm = MPI_COMM_WORLD;
-    const bool     root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
-    const std::string straight = "straight_" + std::to_string(dim) + "d";
-    const std::string split    = "split_" + std::to_string(dim) + "d";
+    const std::string suffix = adaptive ? "_adaptive" : "";
+    const MPI_Comm    comm   = MPI_COMM_WORLD;
+    const bool        root   = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+    const std::string straight = "straight_" + std::to_string(dim) + "d" + suffix;
+    const std::string split    = "split_" + std::to_string(dim) + "d" + suffix;
     auto              run      = [&](const std::string &text) {
       if (root)
         std::ofstream("case.prm") << text;
       MPI_Barrier(comm);
       return run_application({"case.prm"});
     };
-    int status = run(prm_text(dim, straight, 2 * n_half, false));
-    status += run(prm_text(dim, split, n_half, false));
-    status += run(prm_text(dim, split, 2 * n_half, true));
+    int status = run(prm_text(dim, straight, 2 * n_half, false, adaptive));
+    status += run(prm_text(dim, split, n_half, false, adaptive));
+    status += run(prm_text(dim, split, 2 * n_half, true, adaptive));
 
     const auto files = compared_files(straight, dim);
     bool       same  = files.size() > 3;
@@ -369,11 +388,11 @@ end
       same =
         same && contents(straight + "/" + name) == contents(split + "/" + name);
     const auto [diff, scale] = difference(
-      read_final_solution<dim>(prm_text(dim, straight, 2 * n_half, false),
+      read_final_solution<dim>(prm_text(dim, straight, 2 * n_half, false, adaptive),
                                comm),
-      read_final_solution<dim>(prm_text(dim, split, 2 * n_half, false), comm));
+      read_final_solution<dim>(prm_text(dim, split, 2 * n_half, false, adaptive), comm));
     if (root)
-      std::cout << dim << "D: exit statuses " << status
+      std::cout << dim << "D" << suffix << ": exit statuses " << status
                 << ", statistics, line probes and field series identical ("
                 << files.size() << " files): " << (same ? "yes" : "no")
                 << ", max |w_straight - w_resumed| = " << diff << std::endl;
@@ -382,35 +401,36 @@ end
   /// Written on one rank count, resumed on the other.
   template <int dim>
   void
-  other_ranks()
+  other_ranks(const bool adaptive)
   {
-    const MPI_Comm world = MPI_COMM_WORLD;
-    const bool     root  = dealii::Utilities::MPI::this_mpi_process(world) == 0;
-    const std::string straight = "straight_" + std::to_string(dim) + "d";
-    const std::string up       = "one_to_two_" + std::to_string(dim) + "d";
-    const std::string down     = "two_to_one_" + std::to_string(dim) + "d";
+    const std::string suffix = adaptive ? "_adaptive" : "";
+    const MPI_Comm    world  = MPI_COMM_WORLD;
+    const bool        root   = dealii::Utilities::MPI::this_mpi_process(world) == 0;
+    const std::string straight = "straight_" + std::to_string(dim) + "d" + suffix;
+    const std::string up       = "one_to_two_" + std::to_string(dim) + "d" + suffix;
+    const std::string down     = "two_to_one_" + std::to_string(dim) + "d" + suffix;
     if (root)
-      run_on<dim>(prm_text(dim, up, n_half, false), MPI_COMM_SELF);
+      run_on<dim>(prm_text(dim, up, n_half, false, adaptive), MPI_COMM_SELF);
     MPI_Barrier(world);
-    run_on<dim>(prm_text(dim, up, 2 * n_half, true), world);
-    run_on<dim>(prm_text(dim, down, n_half, false), world);
+    run_on<dim>(prm_text(dim, up, 2 * n_half, true, adaptive), world);
+    run_on<dim>(prm_text(dim, down, n_half, false, adaptive), world);
     if (root)
-      run_on<dim>(prm_text(dim, down, 2 * n_half, true), MPI_COMM_SELF);
+      run_on<dim>(prm_text(dim, down, 2 * n_half, true, adaptive), MPI_COMM_SELF);
     MPI_Barrier(world);
 
     const auto reference =
-      read_final_solution<dim>(prm_text(dim, straight, 2 * n_half, false),
+      read_final_solution<dim>(prm_text(dim, straight, 2 * n_half, false, adaptive),
                                world);
     for (const auto &directory : {up, down})
       {
         const auto [diff, scale] = difference(
           reference,
-          read_final_solution<dim>(prm_text(dim, directory, 2 * n_half, false),
+          read_final_solution<dim>(prm_text(dim, directory, 2 * n_half, false, adaptive),
                                    world));
         const double rows = csv_difference(straight + "/statistics.csv",
                                            directory + "/statistics.csv");
         if (root)
-          std::cout << dim << "D, " << directory
+          std::cout << directory
                     << ": solution agrees to 1e-12: "
                     << (diff >= 0. && diff <= 1e-12 * scale ? "yes" : "no")
                     << ", statistics rows agree to 1e-10: "
@@ -425,13 +445,16 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  same_ranks<1>();
-  same_ranks<2>();
-  same_ranks<3>();
-  if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
+  for (const bool adaptive : {false, true})
     {
-      other_ranks<1>();
-      other_ranks<2>();
-      other_ranks<3>();
+      same_ranks<1>(adaptive);
+      same_ranks<2>(adaptive);
+      same_ranks<3>(adaptive);
+      if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
+        {
+          other_ranks<1>(adaptive);
+          other_ranks<2>(adaptive);
+          other_ranks<3>(adaptive);
+        }
     }
 }

@@ -138,6 +138,7 @@ namespace regolith::drivers
     prm.leave_subsection();
 
     io::CheckpointSettings::declare_parameters(prm);
+    adaptivity::MeshAdaptation<dim>::declare_parameters(prm);
   }
 
 
@@ -168,6 +169,7 @@ namespace regolith::drivers
     field_format = postprocess::FieldOutput<dim>::parse_format(prm);
     prm.leave_subsection();
     checkpointing.parse_parameters(prm);
+    adaptation.parse_parameters(prm, limiter, geometry, degree);
 
     check_input(!run_settings.wants("errors") || problem.solution->is_exact(),
                 "Output/Report",
@@ -199,9 +201,10 @@ namespace regolith::drivers
                                       degree,
                                       comm,
                                       write_files);
-    const auto            tria = checkpoints.resuming() ?
-                                   checkpoints.create_triangulation() :
-                                   box.create_triangulation(comm, problem.periodic);
+    const auto tria =
+      checkpoints.resuming() ?
+        checkpoints.create_triangulation(adaptation.enabled()) :
+        box.create_triangulation(comm, problem.periodic, adaptation.enabled());
 
     MappingQ1<dim>  mapping;
     FESystem<dim>   fe(FE_DGQ<dim>(degree), dim + 2);
@@ -234,14 +237,42 @@ namespace regolith::drivers
                n_simd_lanes,
                problem.describe_boundaries());
 
+    problem::ConservedStateFunction<dim> initial(problem.solution, eos, 0.);
     if (checkpoints.resuming())
       checkpoints.read_solution(dof_handler, solution);
     else
       {
-        problem::ConservedStateFunction<dim> initial(problem.solution, eos, 0.);
         op->project(initial, solution);
         op->limit(solution);
       }
+
+    // Mesh adaptation (adaptivity/mesh_adaptation.h): after it, the
+    // integrator's vectors follow the new layout.
+    double     dof_steps = 0.; // sum of n_dofs over the steps (throughput)
+    const auto adapt     = [&]() {
+      if (!adaptation.adapt(*tria,
+                            dof_handler,
+                            mapping,
+                            *op,
+                            *eos,
+                            solution,
+                            extra_refinements))
+        return false;
+      integrator.reinit(solution);
+      return true;
+    };
+    for (unsigned int c = 0;
+         c < adaptation.n_initial_cycles() && !checkpoints.resuming();
+         ++c)
+      if (adapt())
+        {
+          op->project(initial, solution);
+          op->limit(solution);
+          log.message("Initial adaptation " + std::to_string(c + 1) + ": " +
+                      std::to_string(tria->n_global_active_cells()) +
+                      " cells, " + std::to_string(dof_handler.n_dofs()) +
+                      " DoFs");
+        }
 
     std::unique_ptr<postprocess::FieldOutput<dim>>    fields;
     std::unique_ptr<postprocess::StatisticsFile<dim>> statistics;
@@ -286,7 +317,11 @@ namespace regolith::drivers
       {
         write_outputs(solution, 0., initial_integrals);
         if (statistics)
-          statistics->write(0, 0., 0., initial_integrals);
+          statistics->write(0,
+                            0.,
+                            0.,
+                            initial_integrals,
+                            tria->n_global_active_cells());
       }
 
     // Time loop.
@@ -332,7 +367,6 @@ namespace regolith::drivers
                     std::to_string(step) + ", t = " + std::to_string(time));
       }
     io::RunState<dim>  last_good_state;
-    const unsigned int first_step = step; // > 0 when resumed
 
     Timer stepping_timer;
     stepping_timer.stop();
@@ -379,11 +413,16 @@ namespace regolith::drivers
         stepping_timer.stop();
         time += dt;
         ++step;
+        dof_steps += dof_handler.n_dofs();
 
         const bool output_now = time >= next_output * (1. - 1e-12);
         if (statistics &&
             (step % run_settings.statistics_interval == 0 || output_now))
-          statistics->write(step, time, dt, op->compute_integrals(solution));
+          statistics->write(step,
+                            time,
+                            dt,
+                            op->compute_integrals(solution),
+                            tria->n_global_active_cells());
         if (output_now)
           {
             write_outputs(solution, time, op->compute_integrals(solution));
@@ -393,15 +432,23 @@ namespace regolith::drivers
                          next_output + run_settings.output_interval) :
                 run_settings.end_time;
           }
+        // Adapt before checkpointing, so that a resumed run continues
+        // from exactly the mesh the straight run steps on.
+        if (adaptation.due(step) && time < run_settings.end_time * (1. - 1e-12))
+          if (adapt())
+            {
+              last_good       = solution;
+              last_good_state = run_state();
+            }
         checkpoints.write_if_due(dof_handler, solution, run_state());
         log.progress(step,
                      time,
                      dt,
                      run_settings.end_time,
                      wall_timer.wall_time(),
-                     result.n_dofs * result.n_rk_stages *
-                       double(step - first_step) /
-                       std::max(stepping_timer.wall_time(), 1e-30));
+                     dof_steps * result.n_rk_stages /
+                       std::max(stepping_timer.wall_time(), 1e-30),
+                     adaptation.enabled() ? tria->n_global_active_cells() : 0);
       }
     // A final checkpoint lets a later run go on (e.g. to a later end time);
     // it is taken before the step-limit output below, which a continuation
@@ -420,8 +467,9 @@ namespace regolith::drivers
     result.n_steps            = step;
     result.final_time         = time;
     result.time_stepping_time = stepping_timer.wall_time();
-    result.throughput         = result.n_dofs * double(result.n_rk_stages) *
-                        (step - first_step) /
+    result.n_cells            = tria->n_global_active_cells();
+    result.n_dofs             = dof_handler.n_dofs();
+    result.throughput         = dof_steps * result.n_rk_stages /
                         std::max(result.time_stepping_time, 1e-30);
     result.mass_change =
       relative_change(initial_integrals.mass, final_integrals.mass);
@@ -446,6 +494,8 @@ namespace regolith::drivers
     if (run_settings.wants("statistics"))
       for (const auto &line : statistics_lines)
         log.report(line);
+    if (run_settings.wants("statistics") && adaptation.enabled())
+      log.report("final mesh: " + std::to_string(result.n_cells) + " cells");
     return result;
   }
 

@@ -6,6 +6,8 @@
 #include <deal.II/distributed/shared_tria.h>
 #include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/distributed/tria.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
 #include <deal.II/lac/vector.h>
 
 #include <regolith/base/exceptions.h>
@@ -414,11 +416,11 @@ namespace regolith::io
 
   template <int dim>
   std::unique_ptr<dealii::parallel::TriangulationBase<dim>>
-  Checkpointer<dim>::create_triangulation() const
+  Checkpointer<dim>::create_triangulation(const bool adaptive) const
   {
     using namespace dealii;
     Assert(resuming(), ExcInternalError());
-    auto tria = geometry.create_coarse_triangulation(comm, periodic);
+    auto tria = geometry.create_coarse_triangulation(comm, periodic, adaptive);
     if constexpr (dim > 1)
       dynamic_cast<parallel::distributed::Triangulation<dim> &>(*tria).load(
         resumed_path + "/mesh");
@@ -446,6 +448,55 @@ namespace regolith::io
         AssertThrow(in && saved_cells.size() == n_cells,
                     ExcMessage("checkpoint " + resumed_path +
                                ": cells.bin is unreadable"));
+        // A flat adapted mesh (all cells coarse, not the box's coarse
+        // mesh): rebuilt from its saved vertices, left to right as
+        // adaptivity::adapt_line_mesh numbers its cells, so that CellIds
+        // and vertex positions are the same as in the run that wrote it.
+        std::vector<double> x;
+        {
+          std::ifstream lin(resumed_path + "/line_mesh.bin", std::ios::binary);
+          std::uint64_t n = 0;
+          lin.read(reinterpret_cast<char *>(&n), sizeof(n));
+          x.resize(n);
+          lin.read(reinterpret_cast<char *>(x.data()), n * sizeof(double));
+          AssertThrow(lin && n == n_cells + 1,
+                      ExcMessage("checkpoint " + resumed_path +
+                                 ": line_mesh.bin is unreadable"));
+        }
+        bool flat = true;
+        for (const auto &[id, values] : saved_cells)
+          flat = flat && id.back() == ':';
+        const double h_coarse =
+          (geometry.upper[0] - geometry.lower[0]) / geometry.subdivisions[0];
+        bool coarse = x.size() == geometry.subdivisions[0] + 1;
+        for (unsigned int i = 0; coarse && i < x.size(); ++i)
+          coarse = std::abs(x[i] - (geometry.lower[0] + i * h_coarse)) <=
+                   1e-12 * h_coarse;
+        if (flat && !coarse)
+          {
+            std::vector<Point<dim>>    vertices(x.size());
+            std::vector<CellData<dim>> cells(x.size() - 1);
+            for (unsigned int i = 0; i < x.size(); ++i)
+              vertices[i][0] = x[i];
+            for (unsigned int c = 0; c < cells.size(); ++c)
+              cells[c].vertices = {c, c + 1};
+            tria->clear();
+            tria->create_triangulation(vertices, cells, SubCellData());
+            // Boundary ids as the box colours them: 0 left, 1 right.
+            for (const auto &cell : tria->active_cell_iterators())
+              for (const unsigned int f : cell->face_indices())
+                if (cell->at_boundary(f))
+                  cell->face(f)->set_boundary_id(f);
+            if (periodic[0])
+              {
+                std::vector<GridTools::PeriodicFacePair<
+                  typename Triangulation<dim>::cell_iterator>>
+                  pairs;
+                GridTools::collect_periodic_faces(
+                  static_cast<Triangulation<dim> &>(*tria), 0, 1, 0, pairs);
+                tria->add_periodicity(pairs);
+              }
+          }
         std::set<std::string> ancestors;
         for (const auto &[id, values] : saved_cells)
           {
@@ -555,6 +606,23 @@ namespace regolith::io
                     n_values * sizeof(double));
         }
       AssertThrow(out.good(), ExcMessage("cannot write " + file_name));
+
+      // The vertices from left to right: what a flat adapted 1D mesh is
+      // rebuilt from.
+      std::vector<double> x;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        x.push_back(cell->vertex(0)[0]);
+      std::sort(x.begin(), x.end());
+      x.push_back(geometry.upper[0]);
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->vertex(1)[0] >= x.back() - 1e-12 * std::abs(x.back()))
+          x.back() = cell->vertex(1)[0];
+      std::ofstream lout(fs::path(file_name).parent_path() / "line_mesh.bin",
+                         std::ios::binary);
+      const std::uint64_t n = x.size();
+      lout.write(reinterpret_cast<const char *>(&n), sizeof(n));
+      lout.write(reinterpret_cast<const char *>(x.data()), n * sizeof(double));
+      AssertThrow(lout.good(), ExcMessage("cannot write line_mesh.bin"));
     });
   }
 

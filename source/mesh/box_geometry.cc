@@ -68,6 +68,14 @@ namespace regolith::mesh
     prm.enter_subsection("Geometry");
     global_refinements = prm.get_integer("Global refinements");
     local_refinements  = prm.get_integer("Local refinements");
+    // Measured: in 1D, deal.II 9.4's MatrixFree loses mass at faces between
+    // cells of different levels (Sod with a locally refined box).
+    check_input(dim > 1 || local_refinements == 0,
+                "Geometry/Local refinements",
+                "must be 0 in 1D: deal.II 9.4's MatrixFree gives wrong "
+                "fluxes between 1D cells of different refinement levels "
+                "(adaptive 1D meshes, Mesh refinement, are kept flat "
+                "instead)");
     {
       const auto corners =
         dealii::Utilities::split_string_list(prm.get("Local refinement box"),
@@ -123,18 +131,26 @@ namespace regolith::mesh
   std::unique_ptr<dealii::parallel::TriangulationBase<dim>>
   BoxGeometry<dim>::create_coarse_triangulation(
     MPI_Comm                     comm,
-    const std::array<bool, dim> &periodic) const
+    const std::array<bool, dim> &periodic,
+    const bool                   adaptive) const
   {
     using namespace dealii;
+    // An adaptive mesh is kept 2:1 balanced across vertices, not only
+    // faces, so that a cell's neighbourhood spans at most two levels.
+    const auto smoothing =
+      adaptive ? Triangulation<dim>::limit_level_difference_at_vertices :
+                 Triangulation<dim>::none;
     std::unique_ptr<parallel::TriangulationBase<dim>> tria;
     if constexpr (dim == 1)
       tria = std::make_unique<parallel::shared::Triangulation<dim>>(
         comm,
-        Triangulation<dim>::none,
+        smoothing,
         false,
         parallel::shared::Triangulation<dim>::partition_zorder);
     else
-      tria = std::make_unique<parallel::distributed::Triangulation<dim>>(comm);
+      tria =
+        std::make_unique<parallel::distributed::Triangulation<dim>>(comm,
+                                                                    smoothing);
 
     GridGenerator::subdivided_hyper_rectangle(*tria,
                                               subdivisions,
@@ -163,10 +179,11 @@ namespace regolith::mesh
   std::unique_ptr<dealii::parallel::TriangulationBase<dim>>
   BoxGeometry<dim>::create_triangulation(
     MPI_Comm                     comm,
-    const std::array<bool, dim> &periodic) const
+    const std::array<bool, dim> &periodic,
+    const bool                   adaptive) const
   {
     using namespace dealii;
-    auto tria = create_coarse_triangulation(comm, periodic);
+    auto tria = create_coarse_triangulation(comm, periodic, adaptive);
     tria->refine_global(global_refinements);
     for (unsigned int r = 0; r < local_refinements; ++r)
       {

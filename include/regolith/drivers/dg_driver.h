@@ -5,6 +5,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <regolith/adaptivity/mesh_adaptation.h>
 #include <regolith/dg/time_integrator.h>
 #include <regolith/drivers/run_result.h>
 #include <regolith/drivers/run_settings.h>
@@ -30,8 +31,8 @@ namespace regolith::drivers
   {
   public:
     /// Declares Discretization, Time stepping, Output, Geometry,
-    /// Initial conditions, Boundary conditions, Checkpointing and
-    /// Refinement study.
+    /// Initial conditions, Boundary conditions, Refinement study, Mesh
+    /// refinement and Checkpointing.
     static void
     declare_parameters(dealii::ParameterHandler &prm);
 
@@ -67,5 +68,7 @@ namespace regolith::drivers
 
     postprocess::FieldFormat field_format;
     io::CheckpointSettings   checkpointing;
+    /// Adaptive mesh refinement (subsection Mesh refinement).
+    adaptivity::MeshAdaptation<dim> adaptation;
   };
 } // namespace regolith::drivers

@@ -124,10 +124,15 @@ namespace regolith::io
       return resumed_path;
     }
 
-    /// The coarse mesh with the checkpoint's refinement (the actual,
-    /// possibly adapted mesh); call when resuming.
+    /**
+     * The coarse mesh with the checkpoint's refinement (the actual,
+     * possibly adapted mesh); call when resuming. @p adaptive sets the mesh
+     * smoothing as BoxGeometry::create_triangulation() does. In 1D, an
+     * adapted mesh is flat (adaptivity/line_mesh_adaptation.h): it is
+     * rebuilt from the saved cell lengths.
+     */
     std::unique_ptr<dealii::parallel::TriangulationBase<dim>>
-    create_triangulation() const;
+    create_triangulation(bool adaptive) const;
 
     /// The checkpoint's solution on @p dof_handler (distributed on the mesh
     /// from create_triangulation()); @p solution sized by the operator.
