@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // SPDX-FileCopyrightText: 2026 the regolith authors
+#include <deal.II/base/function_parser.h>
 #include <deal.II/base/utilities.h>
 
 #include <deal.II/distributed/shared_tria.h>
@@ -13,6 +14,36 @@
 
 namespace regolith::mesh
 {
+  namespace
+  {
+    const std::string region_entry = "Geometry/Box/Boundary id regions";
+
+    /// The muparser test of a boundary id region, for points of the box.
+    template <int dim>
+    std::unique_ptr<dealii::FunctionParser<dim>>
+    region_test(const std::string &expression)
+    {
+      auto test = std::make_unique<dealii::FunctionParser<dim>>(1);
+      try
+        {
+          test->initialize(dim == 1 ? "x" : (dim == 2 ? "x,y" : "x,y,z"),
+                           expression,
+                           {});
+          // muparser parses on first use: evaluate once to catch errors.
+          test->value(dealii::Point<dim>());
+        }
+      catch (...)
+        {
+          throw InputError("Parameter <" + region_entry + ">: cannot parse '" +
+                           expression +
+                           "' as an expression of the "
+                           "coordinates");
+        }
+      return test;
+    }
+  } // namespace
+
+
   template <int dim>
   void
   BoxGeometry<dim>::declare_parameters(dealii::ParameterHandler &prm)
@@ -44,6 +75,16 @@ namespace regolith::mesh
                       Patterns::List(Patterns::Integer(1), 1, 3),
                       "Coarse cells per direction (>= 1): one value per "
                       "direction, or one for all.");
+    prm.declare_entry(
+      "Boundary id regions",
+      "",
+      Patterns::Anything(),
+      "Extra boundary ids, as 'id: expression; id: expression', id 6 to "
+      "254: boundary faces of the coarse mesh whose centre makes the "
+      "muparser expression of x, y, z non-zero (e.g. 'x < 1/6 && y < 0.5') "
+      "get the id (later entries win); refined faces inherit it, so a "
+      "region's border must lie on coarse-cell faces (choose Subdivisions). "
+      "Used to split one box face into two boundary conditions.");
     prm.leave_subsection();
     prm.declare_entry("Local refinements",
                       "0",
@@ -92,6 +133,7 @@ namespace regolith::mesh
                                              "Geometry/Box/Upper corner");
     const auto n  = parse_per_direction<dim>(prm.get("Subdivisions"),
                                             "Geometry/Box/Subdivisions");
+    parse_boundary_id_regions(prm.get("Boundary id regions"));
     prm.leave_subsection();
     prm.leave_subsection();
 
@@ -155,6 +197,7 @@ namespace regolith::mesh
                                           pairs);
     if (!pairs.empty())
       tria->add_periodicity(pairs);
+    assign_boundary_id_regions(*tria);
 
     tria->refine_global(global_refinements);
     for (unsigned int r = 0; r < local_refinements; ++r)
@@ -190,6 +233,76 @@ namespace regolith::mesh
                 "put hanging faces on it; these are not supported (keep the "
                 "box at least one coarse cell away from periodic boundaries)");
     return tria;
+  }
+
+  template <int dim>
+  void
+  BoxGeometry<dim>::parse_boundary_id_regions(const std::string &text)
+  {
+    boundary_id_regions.clear();
+    for (const std::string &item :
+         dealii::Utilities::split_string_list(text, ';'))
+      {
+        const auto colon = item.find(':');
+        check_input(colon != std::string::npos,
+                    region_entry,
+                    "expected 'id: expression; id: expression', got '" + item +
+                      "'");
+        const std::string id_text =
+          dealii::Utilities::trim(item.substr(0, colon));
+        const std::string expression =
+          dealii::Utilities::trim(item.substr(colon + 1));
+        check_input(!id_text.empty() &&
+                      id_text.find_first_not_of("0123456789") ==
+                        std::string::npos &&
+                      id_text.size() < 4,
+                    region_entry,
+                    "'" + id_text + "' is not a boundary id (6 to 254)");
+        const unsigned int id = std::stoi(id_text);
+        check_input(id >= 6 && id <= 254,
+                    region_entry,
+                    "boundary id " + id_text +
+                      " is outside 6 to 254 (0 to 5 are the box faces)");
+        check_input(boundary_id_regions.count(id) == 0,
+                    region_entry,
+                    "boundary id " + id_text + " is given twice");
+        // Parse once now, so that a bad expression fails before any output.
+        region_test<dim>(expression);
+        boundary_id_regions[id] = expression;
+      }
+  }
+
+
+  template <int dim>
+  std::vector<unsigned int>
+  BoxGeometry<dim>::boundary_ids() const
+  {
+    std::vector<unsigned int> ids;
+    for (unsigned int id = 0; id < 2 * dim; ++id)
+      ids.push_back(id);
+    for (const auto &region : boundary_id_regions)
+      ids.push_back(region.first);
+    return ids;
+  }
+
+
+  template <int dim>
+  void
+  BoxGeometry<dim>::assign_boundary_id_regions(
+    dealii::Triangulation<dim> &tria) const
+  {
+    // On the coarse mesh (replicated on every rank, p4est rebuilds finer
+    // cells from it), so that every refinement inherits the ids.
+    for (const auto &[id, expression] : boundary_id_regions)
+      {
+        const auto test = region_test<dim>(expression);
+        for (const auto &cell : tria.cell_iterators_on_level(0))
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() &&
+                !cell->has_periodic_neighbor(f) &&
+                test->value(cell->face(f)->center()) != 0.)
+              cell->face(f)->set_boundary_id(id);
+      }
   }
 
   template class BoxGeometry<1>;

@@ -8,7 +8,9 @@
 #include <regolith/problem/expression_solution.h>
 #include <regolith/problem/flow_problem.h>
 #include <regolith/problem/isentropic_vortex.h>
+#include <regolith/problem/noh_problem.h>
 #include <regolith/problem/riemann_problem.h>
+#include <regolith/problem/sedov_blast.h>
 
 namespace regolith::problem
 {
@@ -27,6 +29,39 @@ namespace regolith::problem
     }
 
     const char *boundary_names[] = {"x-", "x+", "y-", "y+", "z-", "z+"};
+
+    std::string
+    boundary_name(const unsigned int id)
+    {
+      return id < 6 ? boundary_names[id] : "region";
+    }
+
+    /// Gamma of @p eos, which must be an ideal gas for the built-in @p name.
+    double
+    ideal_gas_gamma(const eos::EquationOfState &eos, const std::string &name)
+    {
+      const auto *ideal =
+        dynamic_cast<const eos::EquationOfStateAdapter<eos::IdealGas> *>(&eos);
+      check_input(ideal != nullptr,
+                  "Initial conditions/Type",
+                  name + " needs Material/Equation of state/Model = ideal gas");
+      return ideal->gamma;
+    }
+
+    /// True if @p value lies on a face of the coarse mesh in direction d.
+    template <int dim>
+    bool
+    on_coarse_face(const mesh::BoxGeometry<dim> &geometry,
+                   const unsigned int            d,
+                   const double                  value)
+    {
+      if (value <= geometry.lower[d] || value >= geometry.upper[d])
+        return true;
+      const double cells = (value - geometry.lower[d]) /
+                           (geometry.upper[d] - geometry.lower[d]) *
+                           geometry.subdivisions[d];
+      return std::abs(cells - std::round(cells)) < 1e-8;
+    }
   } // namespace
 
 
@@ -39,12 +74,14 @@ namespace regolith::problem
     {
       prm.declare_entry("Type",
                         "expressions",
-                        Patterns::Selection(
-                          "expressions|isentropic vortex|Riemann problem"),
+                        Patterns::Selection("expressions|isentropic vortex|"
+                                            "Riemann problem|Noh|Sedov blast"),
                         "expressions: the subsection Expressions; isentropic "
                         "vortex (2D/3D, ideal gas; exact solution); Riemann "
                         "problem (exact solution for ideal and stiffened "
-                        "gas).");
+                        "gas); Noh (converging cold gas, ideal gas; exact "
+                        "solution); Sedov blast (point blast, ideal gas; "
+                        "errors against the similarity solution).");
       prm.enter_subsection("Expressions");
       ExpressionSolution<dim>::declare_parameters(prm);
       prm.leave_subsection();
@@ -86,6 +123,58 @@ namespace regolith::problem
                         Patterns::Integer(0, 2),
                         "Axis normal to the interface: 0 (x), 1 (y), 2 (z).");
       prm.leave_subsection();
+
+      prm.enter_subsection("Noh");
+      prm.declare_entry("Center",
+                        "0",
+                        Patterns::List(Patterns::Double(), 1, 3),
+                        "Point the gas converges to (m): one value per "
+                        "direction or one for all.");
+      prm.declare_entry("Density",
+                        "1",
+                        Patterns::Double(0.),
+                        "Initial density rho0 (kg/m^3), > 0.");
+      prm.declare_entry("Speed",
+                        "1",
+                        Patterns::Double(0.),
+                        "Initial inward speed u0 (m/s), > 0.");
+      prm.declare_entry("Pressure",
+                        "1e-6",
+                        Patterns::Double(0.),
+                        "Initial pressure p0 (Pa), > 0 and small against "
+                        "rho0 u0^2 (the exact solution is for p0 -> 0).");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Sedov blast");
+      prm.declare_entry("Center",
+                        "0",
+                        Patterns::List(Patterns::Double(), 1, 3),
+                        "Blast centre (m): one value per direction or one "
+                        "for all.");
+      prm.declare_entry("Energy",
+                        "0.311357",
+                        Patterns::Double(0.),
+                        "Blast energy E (J; per unit length in 2D, per unit "
+                        "area in 1D) of the whole line/plane/space, > 0; a "
+                        "domain holding a quarter of the deposit box holds "
+                        "E/4.");
+      prm.declare_entry("Deposit half width",
+                        "0.05",
+                        Patterns::Double(0.),
+                        "Half width a (m) of the box |x - c| < a that holds "
+                        "the energy uniformly at t = 0, > 0; its faces must "
+                        "lie on coarse-cell faces (or outside the domain), "
+                        "so that the projection holds E exactly.");
+      prm.declare_entry("Ambient density",
+                        "1",
+                        Patterns::Double(0.),
+                        "rho0 (kg/m^3), > 0.");
+      prm.declare_entry("Ambient pressure",
+                        "1e-6",
+                        Patterns::Double(0.),
+                        "p0 (Pa), > 0 and negligible against the blast "
+                        "(the similarity solution is for p0 -> 0).");
+      prm.leave_subsection();
     }
     prm.leave_subsection();
 
@@ -94,12 +183,13 @@ namespace regolith::problem
       prm.declare_entry(
         "Types",
         "",
-        Patterns::Map(Patterns::Integer(0, 5),
+        Patterns::Map(Patterns::Integer(0, 254),
                       Patterns::Selection(dg::boundary_type_names())),
         "Boundary id: type, comma separated, e.g. '0: periodic, 1: periodic, "
         "2: reflective wall, 3: outflow'. Box ids: x- 0, x+ 1, y- 2, y+ 3, "
         "z- 4, z+ 5. Unlisted boundaries are reflective walls. Periodic must "
-        "be set on both faces of a direction. 'inflow' uses the subsection "
+        "be set on both faces of a direction. Ids from 6 up are those of "
+        "Geometry/Box/Boundary id regions. 'inflow' uses the subsection "
         "Inflow; 'exact solution' prescribes the exact solution of a "
         "built-in case.");
       prm.enter_subsection("Inflow");
@@ -119,6 +209,7 @@ namespace regolith::problem
   {
     // Boundary types first: the vortex needs to know the periodic directions.
     periodic.fill(false);
+    ids = geometry.boundary_ids();
     prm.enter_subsection("Boundary conditions");
     std::map<unsigned int, std::string> requested;
     for (const auto &item :
@@ -126,11 +217,12 @@ namespace regolith::problem
       {
         const auto pair       = dealii::Utilities::split_string_list(item, ':');
         const unsigned int id = dealii::Utilities::string_to_int(pair[0]);
-        check_input(id < 2 * dim,
+        check_input(id < 2 * dim || geometry.boundary_id_regions.count(id),
                     "Boundary conditions/Types",
                     "boundary id " + pair[0] + " does not exist in " +
                       std::to_string(dim) + "D (ids 0 to " +
-                      std::to_string(2 * dim - 1) + ")");
+                      std::to_string(2 * dim - 1) +
+                      " and those of Geometry/Box/Boundary id regions)");
         requested[id] = pair[1];
       }
     for (unsigned int d = 0; d < dim; ++d)
@@ -209,6 +301,63 @@ namespace regolith::problem
                                                            velocity,
                                                            periods);
       }
+    else if (type == "Noh")
+      {
+        const double gamma = ideal_gas_gamma(*eos, "Noh");
+        prm.enter_subsection("Noh");
+        const std::string base = "Initial conditions/Noh/";
+        const auto        c =
+          parse_per_direction<dim>(prm.get("Center"), base + "Center");
+        const double rho0 = prm.get_double("Density");
+        const double u0   = prm.get_double("Speed");
+        const double p0   = prm.get_double("Pressure");
+        prm.leave_subsection();
+        check_input(rho0 > 0., base + "Density", "must be > 0");
+        check_input(u0 > 0., base + "Speed", "must be > 0");
+        check_input(p0 > 0., base + "Pressure", "must be > 0");
+        dealii::Point<dim> center;
+        for (unsigned int d = 0; d < dim; ++d)
+          center[d] = c[d];
+        solution =
+          std::make_shared<NohProblem<dim>>(gamma, rho0, u0, p0, center);
+      }
+    else if (type == "Sedov blast")
+      {
+        const double gamma = ideal_gas_gamma(*eos, "Sedov blast");
+        prm.enter_subsection("Sedov blast");
+        const std::string base = "Initial conditions/Sedov blast/";
+        const auto        c =
+          parse_per_direction<dim>(prm.get("Center"), base + "Center");
+        const double energy     = prm.get_double("Energy");
+        const double half_width = prm.get_double("Deposit half width");
+        const double rho0       = prm.get_double("Ambient density");
+        const double p0         = prm.get_double("Ambient pressure");
+        prm.leave_subsection();
+        check_input(energy > 0., base + "Energy", "must be > 0");
+        check_input(half_width > 0.,
+                    base + "Deposit half width",
+                    "must be > 0");
+        check_input(rho0 > 0., base + "Ambient density", "must be > 0");
+        check_input(p0 > 0., base + "Ambient pressure", "must be > 0");
+        dealii::Point<dim> center;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            center[d] = c[d];
+            // Cell-aligned box faces make the projected energy exact.
+            check_input(on_coarse_face(geometry, d, c[d] - half_width) &&
+                          on_coarse_face(geometry, d, c[d] + half_width),
+                        base + "Deposit half width",
+                        "the faces of the deposit box (centre +- half width) "
+                        "must lie on faces of the coarse mesh (Geometry/Box/"
+                        "Subdivisions) or outside the domain");
+          }
+        solution = std::make_shared<SedovBlast<dim>>(gamma,
+                                                     energy,
+                                                     half_width,
+                                                     rho0,
+                                                     p0,
+                                                     center);
+      }
     else
       {
         prm.enter_subsection("Riemann problem");
@@ -256,8 +405,9 @@ namespace regolith::problem
                         "Boundary conditions/Types",
                         "'exact solution' needs an initial condition with an "
                         "exact solution (isentropic vortex, a Riemann "
-                        "problem in an ideal or stiffened gas, or "
-                        "expressions with Is exact solution = true)");
+                        "problem in an ideal or stiffened gas, Noh, Sedov "
+                        "blast, or expressions with Is exact solution = "
+                        "true)");
             boundaries.types[id] = dg::BoundaryType::inflow;
             boundaries.inflow_states[id] =
               std::make_shared<ConservedStateFunction<dim>>(exact ? solution :
@@ -273,10 +423,10 @@ namespace regolith::problem
   FlowProblem<dim>::describe_boundaries() const
   {
     std::string text;
-    for (unsigned int id = 0; id < 2 * dim; ++id)
+    for (const unsigned int id : ids)
       {
         std::string name;
-        if (periodic[id / 2])
+        if (id < 2 * dim && periodic[id / 2])
           name = "periodic";
         else
           switch (boundaries.type(id))
@@ -290,7 +440,7 @@ namespace regolith::problem
               default:
                 name = "inflow";
             }
-        text += std::string(text.empty() ? "" : ", ") + boundary_names[id] +
+        text += std::string(text.empty() ? "" : ", ") + boundary_name(id) +
                 " (" + std::to_string(id) + "): " + name;
       }
     return text;

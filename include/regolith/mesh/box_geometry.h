@@ -8,7 +8,9 @@
 #include <deal.II/distributed/tria_base.h>
 
 #include <array>
+#include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace regolith::mesh
@@ -48,5 +50,26 @@ namespace regolith::mesh
     /// Smallest cell size of the uniform mesh.
     double
     minimum_cell_size() const;
+
+    /**
+     * Boundary id regions ("Geometry/Box/Boundary id regions"): boundary
+     * faces of the coarse mesh whose centre satisfies the expression (a
+     * non-zero value of a muparser expression of x, y, z) get the id, in
+     * the order given; refined faces inherit it. Ids are 6 to 254.
+     */
+    std::map<unsigned int, std::string> boundary_id_regions;
+
+    /// The ids in use: 0 to 2 dim - 1 and those of the regions.
+    std::vector<unsigned int>
+    boundary_ids() const;
+
+  private:
+    /// Reads and checks "Boundary id regions" (standing in "Box").
+    void
+    parse_boundary_id_regions(const std::string &text);
+
+    /// Gives the coarse boundary faces in the regions their ids.
+    void
+    assign_boundary_id_regions(dealii::Triangulation<dim> &tria) const;
   };
 } // namespace regolith::mesh

@@ -11,6 +11,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace regolith::problem
 {
@@ -30,11 +31,14 @@ namespace regolith::problem
                      std::shared_ptr<const eos::EquationOfState> eos,
                      const mesh::BoxGeometry<dim>               &geometry);
 
-    /// "expressions", "isentropic vortex" or "Riemann problem".
+    /// "expressions", "isentropic vortex", "Riemann problem", "Noh" or
+    /// "Sedov blast".
     std::string                                   type;
     std::shared_ptr<const PrimitiveSolution<dim>> solution;
     std::array<bool, dim>                         periodic;
     dg::BoundaryDescriptor<dim>                   boundaries;
+    /// The mesh's boundary ids (box faces and Boundary id regions).
+    std::vector<unsigned int> ids;
 
     /// Human-readable table of the boundary conditions, for the log.
     std::string

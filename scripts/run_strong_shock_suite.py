@@ -1,0 +1,193 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-2.1-or-later
+# SPDX-FileCopyrightText: 2026 the regolith authors
+"""Runs the strong-shock suite (issue 3) and writes its table.
+
+Every case of parameter_files/{sod, lax, toro_123, toro_3, leblanc,
+shu_osher, woodward_colella, sedov_2d, noh_2d, double_mach_reflection}.prm
+runs at DG degrees 1, 2, 3 with the limiters of its parameter file; a run
+passes if it reaches its end time (exit code 0: no negative density, no NaN).
+ - 1D Riemann problems: refinement study (64 ... 512 cells) against the exact
+   solution, density L1 errors and EOCs from convergence.csv;
+ - Shu-Osher, Woodward-Colella: 256/512/1024 cells, density L1 distance to
+   the fine finite-volume reference (doc/strong_shocks/*_reference.csv,
+   made with --make-references) by scripts/compare_with_reference.py;
+ - Noh: refinement study in 2D against the exact solution;
+ - Sedov: density L1 against the similarity solution, shock radius from the
+   line probe (scripts/sedov_shock_radius.py), energy conservation;
+ - double Mach reflection: runs to t = 0.2 (qualitative).
+Writes WORK/results.csv and WORK/results.md (copy the table to
+doc/strong_shocks.md).
+
+    /usr/bin/python3 scripts/run_strong_shock_suite.py [--executable E]
+        [--work-dir W] [--cases sod,lax,...] [--degrees 1,2,3]
+        [--make-references]
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from compare_with_reference import density_l1  # noqa: E402
+
+RIEMANN = ["sod", "lax", "toro_123", "toro_3", "leblanc"]
+REFERENCE = ["shu_osher", "woodward_colella"]
+ALL = RIEMANN + REFERENCE + ["noh_2d", "sedov_2d", "double_mach_reflection"]
+
+
+def run(args, prm, out, settings, study=0):
+    cmd = [args.executable, os.path.join(ROOT, "parameter_files", prm + ".prm"),
+           "--set", "Output/Output directory=" + out,
+           "--set", "Output/Screen output=quiet"]
+    for s in settings:
+        cmd += ["--set", s]
+    if study:
+        cmd += ["--refinement-study", str(study)]
+    start = time.time()
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    wall = time.time() - start
+    with open(out + ".log", "w") as f:
+        f.write(" ".join(cmd) + "\n" + p.stdout + p.stderr)
+    return p.returncode, wall, p.stdout + p.stderr
+
+
+def convergence(out):
+    with open(os.path.join(out, "convergence.csv")) as f:
+        return list(csv.DictReader(f))
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--executable",
+                        default=os.path.join(ROOT, "build", "regolith"))
+    parser.add_argument("--work-dir", default="/tmp/regolith_strong_shocks")
+    parser.add_argument("--cases", default=",".join(ALL))
+    parser.add_argument("--degrees", default="1,2,3")
+    parser.add_argument("--make-references", action="store_true")
+    args = parser.parse_args()
+    os.makedirs(args.work_dir, exist_ok=True)
+    degrees = [int(k) for k in args.degrees.split(",")]
+    cases = args.cases.split(",")
+    refdir = os.path.join(ROOT, "doc", "strong_shocks")
+
+    if args.make_references:
+        # MUSCL-Hancock (MC limiter, HLLC) on 16384 cells.
+        for case in REFERENCE:
+            out = os.path.join(args.work_dir, "reference_" + case)
+            rc, wall, _ = run(args, case, out,
+                              ["Driver=finite volume",
+                               "Geometry/Global refinements=14",
+                               "Output/Line probe/Number of points=4001",
+                               "Time stepping/Courant number=0.8",
+                               "Finite volume/Reconstruction limiter=MC"])
+            assert rc == 0, case
+            os.makedirs(refdir, exist_ok=True)
+            with open(os.path.join(out, "line_probe_0001.csv")) as f, \
+                    open(os.path.join(refdir, case + "_reference.csv"),
+                         "w") as g:
+                g.write(f.read())
+            print("reference %s: %.1f s" % (case, wall))
+
+    rows = []
+
+    def record(case, k, cells, rc, wall, error, eoc, note=""):
+        rows.append(dict(case=case, degree=k, cells=cells, exit_code=rc,
+                         wall_s="%.1f" % wall,
+                         density_L1="" if error is None else "%.3e" % error,
+                         EOC="" if eoc is None else "%.2f" % eoc, note=note))
+        print(rows[-1], flush=True)
+
+    for case in cases:
+        for k in degrees:
+            deg = "Discretization/Polynomial degree=%d" % k
+            out = os.path.join(args.work_dir, "%s_k%d" % (case, k))
+            if case in RIEMANN:
+                rc, wall, _ = run(args, case, out,
+                                  [deg, "Geometry/Global refinements=6"], 4)
+                if rc == 0:
+                    for r in convergence(out):
+                        eoc = r["density_L1_eoc"]
+                        record(case, k, r["cells"], rc, float(r["wall_time"]),
+                               float(r["density_L1"]),
+                               float(eoc) if eoc else None, "vs exact")
+                else:
+                    record(case, k, "64-512", rc, wall, None, None, "FAILED")
+            elif case in REFERENCE:
+                ref = os.path.join(refdir, case + "_reference.csv")
+                previous = None
+                for level in (8, 9, 10):
+                    o = "%s_n%d" % (out, 2 ** level)
+                    rc, wall, _ = run(args, case, o,
+                                      [deg, "Geometry/Global refinements=%d"
+                                       % level])
+                    error = eoc = None
+                    if rc == 0:
+                        error = density_l1(
+                            os.path.join(o, "line_probe_0001.csv"), ref)
+                        if previous:
+                            import math
+                            eoc = math.log(previous / error, 2)
+                        previous = error
+                    record(case, k, 2 ** level, rc, wall, error, eoc,
+                           "vs FV reference" if rc == 0 else "FAILED")
+            elif case == "noh_2d":
+                rc, wall, _ = run(args, case, out,
+                                  [deg, "Geometry/Global refinements=4",
+                                   "Output/Write fields=false"], 3)
+                if rc == 0:
+                    for r in convergence(out):
+                        eoc = r["density_L1_eoc"]
+                        n = int(round(float(r["cells"]) ** 0.5))
+                        record(case, k, "%dx%d" % (n, n), rc,
+                               float(r["wall_time"]), float(r["density_L1"]),
+                               float(eoc) if eoc else None, "vs exact")
+                else:
+                    record(case, k, "16-64^2", rc, wall, None, None, "FAILED")
+            elif case == "sedov_2d":
+                rc, wall, text = run(args, case, out,
+                                     [deg, "Geometry/Global refinements=1",
+                                      "Output/Write fields=false"])
+                note = "FAILED"
+                error = None
+                if rc == 0:
+                    with open(os.path.join(out, "summary.json")) as f:
+                        summary = json.load(f)
+                    error = summary["errors"]["density"]["L1"] \
+                        if "errors" in summary else None
+                    radius = subprocess.run(
+                        [sys.executable,
+                         os.path.join(ROOT, "scripts", "sedov_shock_radius.py"),
+                         os.path.join(out, "line_probe_0002.csv"),
+                         "--time", "1"], capture_output=True, text=True).stdout
+                    note = "; ".join(radius.strip().splitlines()) + \
+                        "; energy change %.1e" % summary["energy_change"]
+                record(case, k, "48x48", rc, wall, error, None, note)
+            else:
+                rc, wall, _ = run(args, case, out,
+                                  [deg, "Geometry/Global refinements=2"])
+                record(case, k, "96x24", rc, wall, None, None,
+                       "reached t = 0.2" if rc == 0 else "FAILED")
+
+    with open(os.path.join(args.work_dir, "results.csv"), "w") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    with open(os.path.join(args.work_dir, "results.md"), "w") as f:
+        keys = list(rows[0].keys())
+        f.write("| " + " | ".join(keys) + " |\n")
+        f.write("|" + "---|" * len(keys) + "\n")
+        for r in rows:
+            f.write("| " + " | ".join(str(r[k]) for k in keys) + " |\n")
+    failed = [r for r in rows if r["exit_code"] != 0]
+    print("%d runs, %d failed; table in %s/results.md"
+          % (len(rows), len(failed), args.work_dir))
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
