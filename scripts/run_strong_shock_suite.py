@@ -5,7 +5,8 @@
 
 Every case of parameter_files/{sod, lax, toro_123, toro_3, leblanc,
 shu_osher, woodward_colella, sedov_2d, noh_2d, double_mach_reflection}.prm
-runs at DG degrees 1, 2, 3 with the limiters of its parameter file; a run
+runs at DG degrees 1, 2, 3 with indicator blending and the positivity
+limiter on; a run
 passes if it reaches its end time (exit code 0: no negative density, no NaN).
  - 1D Riemann problems: refinement study (64 ... 512 cells) against the exact
    solution, density L1 errors and EOCs from convergence.csv;
@@ -44,6 +45,10 @@ def run(args, prm, out, settings, study=0):
     cmd = [args.executable, os.path.join(ROOT, "parameter_files", prm + ".prm"),
            "--set", "Output/Output directory=" + out,
            "--set", "Output/Screen output=quiet"]
+    if "Driver=finite volume" not in settings:
+        # The suite runs with both limiters (sod.prm itself has none).
+        cmd += ["--set", "Shock capturing/Indicator blending=true",
+                "--set", "Shock capturing/Positivity limiter=true"]
     for s in settings:
         cmd += ["--set", s]
     if study:
