@@ -135,7 +135,7 @@ def plot_profile(png, title, items, reference, radial, noh, sedov):
         s, rho = read_probe(reference, radial)
         ax.plot(s, rho, "k-", lw=1, label="reference")
     for item in items:
-        label, name = item.split("=", 1)
+        label, name = item.rsplit("=", 1)
         s, rho = read_probe(name, radial)
         ax.plot(s, rho, lw=1, label=label)
     if noh is not None:

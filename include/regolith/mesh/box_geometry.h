@@ -54,8 +54,9 @@ namespace regolith::mesh
     /**
      * Boundary id regions ("Geometry/Box/Boundary id regions"): boundary
      * faces of the coarse mesh whose centre satisfies the expression (a
-     * non-zero value of a muparser expression of x, y, z) get the id, in
-     * the order given; refined faces inherit it. Ids are 6 to 254.
+     * non-zero value of a muparser expression of x, y, z) get the id (the
+     * larger id where regions overlap); refined faces inherit it. Ids are 6 to
+     * 254.
      */
     std::map<unsigned int, std::string> boundary_id_regions;
 
