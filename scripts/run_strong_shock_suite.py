@@ -14,8 +14,9 @@ passes if it reaches its end time (exit code 0: no negative density, no NaN).
    the fine finite-volume reference (doc/strong_shocks/*_reference.csv,
    made with --make-references) by scripts/compare_with_reference.py;
  - Noh: refinement study in 2D against the exact solution;
- - Sedov: density L1 against the similarity solution, shock radius from the
-   line probe (scripts/sedov_shock_radius.py), energy conservation;
+ - Sedov: 24^2 and 48^2 cells, density L1 against the similarity solution,
+   shock radius from the line probe (scripts/sedov_shock_radius.py), energy
+   conservation;
  - double Mach reflection: runs to t = 0.2 (qualitative).
 Writes WORK/results.csv and WORK/results.md (copy the table to
 doc/strong_shocks.md).
@@ -64,6 +65,26 @@ def run(args, prm, out, settings, study=0):
 def convergence(out):
     with open(os.path.join(out, "convergence.csv")) as f:
         return list(csv.DictReader(f))
+
+
+def write_compact(rows, name):
+    """One line per case and degree: errors on each mesh, last EOC, time."""
+    groups = {}
+    for r in rows:
+        groups.setdefault((r["case"], r["degree"]), []).append(r)
+    with open(name, "w") as f:
+        f.write("| case | k | meshes | density L1 on each mesh | EOC (finest)"
+                " | wall s (sum) | all runs reached t_end |\n")
+        f.write("|---|---|---|---|---|---|---|\n")
+        for (case, k), group in groups.items():
+            errors = [g["density_L1"] for g in group if g["density_L1"]]
+            eocs = [g["EOC"] for g in group if g["EOC"]]
+            f.write("| %s | %d | %s | %s | %s | %.1f | %s |\n" % (
+                case, k, ", ".join(str(g["cells"]) for g in group),
+                ", ".join(errors) if errors else "-",
+                eocs[-1] if eocs else "-",
+                sum(float(g["wall_s"]) for g in group),
+                "yes" if all(g["exit_code"] == 0 for g in group) else "NO"))
 
 
 def main():
@@ -154,24 +175,29 @@ def main():
                 else:
                     record(case, k, "16-64^2", rc, wall, None, None, "FAILED")
             elif case == "sedov_2d":
-                rc, wall, text = run(args, case, out,
-                                     [deg, "Geometry/Global refinements=1",
-                                      "Output/Write fields=false"])
-                note = "FAILED"
-                error = None
-                if rc == 0:
-                    with open(os.path.join(out, "summary.json")) as f:
-                        summary = json.load(f)
-                    error = summary["errors"]["density"]["L1"] \
-                        if "errors" in summary else None
-                    radius = subprocess.run(
-                        [sys.executable,
-                         os.path.join(ROOT, "scripts", "sedov_shock_radius.py"),
-                         os.path.join(out, "line_probe_0002.csv"),
-                         "--time", "1"], capture_output=True, text=True).stdout
-                    note = "; ".join(radius.strip().splitlines()) + \
-                        "; energy change %.1e" % summary["energy_change"]
-                record(case, k, "48x48", rc, wall, error, None, note)
+                for level in (0, 1):
+                    n = 24 * 2 ** level
+                    o = "%s_n%d" % (out, n)
+                    rc, wall, text = run(args, case, o,
+                                         [deg, "Geometry/Global refinements=%d"
+                                          % level, "Output/Write fields=false"])
+                    note = "FAILED"
+                    error = None
+                    if rc == 0:
+                        with open(os.path.join(o, "summary.json")) as f:
+                            summary = json.load(f)
+                        error = summary["errors"]["density"]["L1"]
+                        radius = subprocess.run(
+                            [sys.executable,
+                             os.path.join(ROOT, "scripts",
+                                          "sedov_shock_radius.py"),
+                             os.path.join(o, "line_probe_0002.csv"),
+                             "--time", "1"],
+                            capture_output=True, text=True).stdout
+                        note = "; ".join(radius.strip().splitlines()) + \
+                            "; energy change %.1e" % summary["energy_change"]
+                    record(case, k, "%dx%d" % (n, n), rc, wall, error, None,
+                           note)
             else:
                 rc, wall, _ = run(args, case, out,
                                   [deg, "Geometry/Global refinements=2"])
@@ -188,6 +214,7 @@ def main():
         f.write("|" + "---|" * len(keys) + "\n")
         for r in rows:
             f.write("| " + " | ".join(str(r[k]) for k in keys) + " |\n")
+    write_compact(rows, os.path.join(args.work_dir, "summary.md"))
     failed = [r for r in rows if r["exit_code"] != 0]
     print("%d runs, %d failed; table in %s/results.md"
           % (len(rows), len(failed), args.work_dir))
