@@ -222,7 +222,9 @@ namespace regolith::problem
                     "boundary id " + pair[0] + " does not exist in " +
                       std::to_string(dim) + "D (ids 0 to " +
                       std::to_string(2 * dim - 1) +
-                      " and those of Geometry/Box/Boundary id regions)");
+                      (geometry.boundary_id_regions.empty() ?
+                         ")" :
+                         " and those of Geometry/Box/Boundary id regions)"));
         requested[id] = pair[1];
       }
     for (unsigned int d = 0; d < dim; ++d)
