@@ -82,8 +82,9 @@ namespace regolith::mesh
       "Extra boundary ids, as 'id: expression; id: expression', id 6 to "
       "254: boundary faces of the coarse mesh whose centre makes the "
       "muparser expression of x, y, z non-zero (e.g. 'x < 1/6 && y < 0.5') "
-      "get the id (where regions overlap, the larger id wins); refined faces inherit it, so a "
-      "region's border must lie on coarse-cell faces (choose Subdivisions). "
+      "get the id (where regions overlap, the larger id wins); refined "
+      "faces inherit it, so a region's border must lie on coarse-cell faces "
+      "(choose Subdivisions). "
       "Used to split one box face into two boundary conditions.");
     prm.leave_subsection();
     prm.declare_entry("Local refinements",
