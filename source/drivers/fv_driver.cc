@@ -60,6 +60,10 @@ namespace regolith::drivers
                 "'finite volume' is serial: run it on one MPI rank (got " +
                   std::to_string(n_ranks) + ")");
     geometry.parse_parameters(prm);
+    check_input(geometry.boundary_id_regions.empty(),
+                "Geometry/Box/Boundary id regions",
+                "the finite-volume driver supports only the box's own "
+                "boundary ids 0 to 2 dim - 1; leave this empty");
     problem.parse_parameters(prm, eos, geometry);
     settings.parse_parameters(prm);
     prm.enter_subsection("Output");
