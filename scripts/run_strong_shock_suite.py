@@ -239,6 +239,8 @@ def adaptive_case(args, case, k, refdir, record):
                 "Mesh refinement/Criteria=density gradient, pressure gradient",
                 "Mesh refinement/Minimum level=%d" % max(base - 2, 0),
                 "Mesh refinement/Maximum level=%d" % finest,
+                "Mesh refinement/Refine threshold=0.1",
+                "Mesh refinement/Coarsen threshold=0.02",
                 "Mesh refinement/Initial refinement cycles=%d"
                 % (finest - base)] + extra
     rc, wall, _ = run(args, case, out, settings)
