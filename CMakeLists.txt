@@ -15,6 +15,9 @@ project(regolith CXX)
 # Degrees compiled into the DG operator (runtime choice within this range).
 set(REGOLITH_MAX_DEGREE 5 CACHE STRING "Highest polynomial degree compiled")
 
+# SIMD width of the DG operators (REGOLITH_SIMD=auto|off|avx2|avx512).
+include(${CMAKE_SOURCE_DIR}/cmake/simd.cmake)
+
 # ---------------------------------------------------------------------------
 # The library: everything but main.cc. The DG operator is instantiated per
 # dimension and degree in its own translation unit, so the build runs in
@@ -33,12 +36,14 @@ foreach(dim 1 2 3)
   endforeach()
 endforeach()
 
-add_library(regolith_lib SHARED ${REGOLITH_SOURCES} ${REGOLITH_INSTANTIATIONS})
+add_library(regolith_lib SHARED ${REGOLITH_SOURCES} ${REGOLITH_INSTANTIATIONS}
+  ${REGOLITH_SIMD_INSTANTIATIONS})
 target_include_directories(regolith_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(regolith_lib PUBLIC
   REGOLITH_MAX_DEGREE=${REGOLITH_MAX_DEGREE}
   REGOLITH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 deal_ii_setup_target(regolith_lib)
+regolith_setup_simd(regolith_lib)
 set_target_properties(regolith_lib PROPERTIES OUTPUT_NAME regolith)
 
 add_executable(regolith ${CMAKE_SOURCE_DIR}/source/main.cc)

@@ -1,22 +1,153 @@
 #!/usr/bin/env bash
-# Runs the throughput benchmarks and prints DoF*stages/s from summary.json.
-# Usage: benchmarks/run_benchmarks.sh [number of MPI ranks, default 1]
+# Throughput of regolith against deal.II's step-67 on the same cases, same
+# machine, same MPI ranks, same RK scheme (5-stage order-4 low storage) and
+# number of steps:
+#   vortex2d: 2D isentropic vortex, degree 5, 128^2 cells, 2,359,296 DoFs
+#             (benchmarks/isentropic_vortex_p5.prm, step-67 test case 0)
+#   vortex3d: 3D vortex tube, degree 3, 16^3 cells, 1,310,720 DoFs
+#             (benchmarks/isentropic_vortex_3d_p3.prm)
+# step-67 comes from Debian's libdeal.ii-doc, patched only in its run
+# parameters (benchmarks/patch_step67.py) and built twice: as shipped and
+# with the SIMD treatment regolith uses (cmake/simd.cmake). regolith is built
+# with REGOLITH_SIMD=auto in build-simd/ (and the plain build in build/ is
+# run too, if it exists). Prints DoF*stages/s, the ratios and peak RSS/DoF.
+#
+# Usage: benchmarks/run_benchmarks.sh            (all cases)
+# Environment: RANKS (2), STEPS (20), CASES ("vortex2d vortex3d"),
+#              CODES ("step67 step67-simd regolith-plain regolith")
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
-ranks=${1:-1}
-exe="$top/build/regolith"
-[ -x "$exe" ] || "$top/scripts/build.sh"
+ranks=${RANKS:-2}
+steps=${STEPS:-20}
+cases=${CASES:-"vortex2d vortex3d"}
+codes=${CODES:-"step67 step67-simd regolith-plain regolith"}
+jobs=${JOBS:-2}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-cd "$top"
-for case in isentropic_vortex_p5; do
-  mpirun -np "$ranks" "$exe" "benchmarks/$case.prm"
-  /usr/bin/python3 - "benchmark_results/$case/summary.json" "$case" "$ranks" <<'PY'
+export OMPI_MCA_rmaps_base_oversubscribe=1
+step67_src=/usr/share/doc/libdeal.ii-doc/examples/step-67/step-67.cc
+out="$top/benchmark_results"
+mkdir -p "$out"
+table="$out/table.txt"
+: > "$out/rows.txt"
+
+# case -> prm, step-67 dimension, degree, global refinements
+case_setup() {
+  case $1 in
+    vortex2d) prm=isentropic_vortex_p5.prm; dim=2; degree=5; refinements=5 ;;
+    vortex3d) prm=isentropic_vortex_3d_p3.prm; dim=3; degree=3; refinements=2 ;;
+    *) echo "unknown case $1" >&2; exit 1 ;;
+  esac
+}
+
+build_regolith() { # <build dir> <REGOLITH_SIMD>
+  if [ ! -x "$1/regolith" ] || [ -n "${REBUILD:-}" ]; then
+    cmake -S "$top" -B "$1" -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DREGOLITH_SIMD="$2" > "$1.log" 2>&1
+    cmake --build "$1" --target regolith -j "$jobs" >> "$1.log" 2>&1 ||
+      { tail -30 "$1.log"; exit 1; }
+  fi
+}
+
+build_step67() { # <build dir> <REGOLITH_SIMD> ; uses dim degree refinements
+  if [ ! -f "$step67_src" ]; then
+    echo "step-67 not found: apt-get install libdeal.ii-doc" >&2; exit 1
+  fi
+  mkdir -p "$1"
+  python3 "$top/benchmarks/patch_step67.py" "$step67_src" "$1/step-67.cc.new" \
+    "$dim" "$degree" "$refinements" "$steps"
+  # Keep the timestamp (and ccache) when nothing changed.
+  cmp -s "$1/step-67.cc.new" "$1/step-67.cc" || mv "$1/step-67.cc.new" "$1/step-67.cc"
+  rm -f "$1/step-67.cc.new"
+  cmake -S "$top/benchmarks/step67" -B "$1" -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DSTEP67_SOURCE="$1/step-67.cc" \
+    -DSTEP67_DIMENSION="$dim" -DREGOLITH_SIMD="$2" > "$1.log" 2>&1
+  cmake --build "$1" -j "$jobs" >> "$1.log" 2>&1 || { tail -30 "$1.log"; exit 1; }
+}
+
+run_regolith() { # <code> <exe>
+  local dir="$out/${case}_$1"
+  mkdir -p "$dir"
+  rm -f "$dir/rss"
+  mpirun -np "$ranks" python3 "$top/benchmarks/measure_rss.py" "$dir/rss" \
+    "$2" "$top/benchmarks/$prm" \
+    --set "Time stepping/Maximum number of steps=$steps" \
+    --set "Output/Output directory=$dir" > "$dir/log" 2>&1 ||
+    { tail -20 "$dir/log"; exit 1; }
+  python3 - "$dir" "$1" "$case" "$(uptime | sed 's/.*load average: //')" \
+    >> "$out/rows.txt" <<'PY'
 import json, sys
-s = json.load(open(sys.argv[1]))
-print(f"\n{sys.argv[2]} on {sys.argv[3]} rank(s): {s['n_dofs']} DoFs, "
-      f"{s['n_steps']} steps x {s['n_rk_stages']} stages, "
-      f"RK time {s['time_stepping_time']:.2f} s, "
-      f"throughput {s['throughput']:.4e} DoF*stages/s, "
-      f"{s['time_stepping_time'] / (s['n_steps'] * s['n_rk_stages']):.4f} s per stage")
+d, code, case, load = sys.argv[1:5]
+s = json.load(open(d + "/summary.json"))
+rss = sum(int(l.split()[1]) for l in open(d + "/rss")) * 1024
+print(case, code, s["n_dofs"], s["n_steps"], s["n_rk_stages"],
+      s["time_stepping_time"], rss, load.replace(" ", ""))
 PY
+}
+
+run_step67() { # <code> <exe>
+  local dir="$out/${case}_$1"
+  mkdir -p "$dir"
+  rm -f "$dir/rss"
+  (cd "$dir" && mpirun -np "$ranks" python3 "$top/benchmarks/measure_rss.py" \
+    "$dir/rss" "$2" > "$dir/log" 2>&1) || { tail -20 "$dir/log"; exit 1; }
+  python3 - "$dir" "$1" "$case" "$(uptime | sed 's/.*load average: //')" \
+    >> "$out/rows.txt" <<'PY'
+import re, sys
+d, code, case, load = sys.argv[1:5]
+log = open(d + "/log").read()
+dofs = int(re.search(r"Number of degrees of freedom: ([\d,.' ]+)", log)
+           .group(1).strip().replace(",", "").replace(".", "")
+           .replace("'", "").replace(" ", ""))
+steps = int(re.search(r"Benchmark: (\d+) steps", log).group(1))
+# TimerOutput wall-time statistics: | name | calls | min | rank | avg | ...
+line = next(l for l in log.splitlines() if "rk time stepping total" in l)
+times = re.findall(r"(\d+(?:\.\d+)?(?:e[-+]?\d+)?)s", line)
+rk_time = float(times[1])  # average over the ranks
+rss = sum(int(l.split()[1]) for l in open(d + "/rss")) * 1024
+print(case, code, dofs, steps, 5, rk_time, rss, load.replace(" ", ""))
+PY
+}
+
+for case in $cases; do
+  case_setup "$case"
+  for code in $codes; do
+    echo "== $case: $code ($(uptime | sed 's/.*load average: /load /'))"
+    case $code in
+      step67)
+        build_step67 "$top/build-step67-stock-${dim}d-p$degree" off
+        run_step67 "$code" "$top/build-step67-stock-${dim}d-p$degree/step-67" ;;
+      step67-simd)
+        build_step67 "$top/build-step67-simd-${dim}d-p$degree" auto
+        run_step67 "$code" "$top/build-step67-simd-${dim}d-p$degree/step-67" ;;
+      regolith-plain)
+        [ -x "$top/build/regolith" ] || { echo "   (no plain build in build/, skipped)"; continue; }
+        run_regolith "$code" "$top/build/regolith" ;;
+      regolith)
+        build_regolith "$top/build-simd" auto
+        run_regolith "$code" "$top/build-simd/regolith" ;;
+    esac
+    tail -1 "$out/rows.txt"
+  done
 done
+
+python3 - "$out/rows.txt" "$ranks" > "$table" <<'PY'
+import collections, sys
+rows = [l.split() for l in open(sys.argv[1]) if l.strip()]
+by_case = collections.OrderedDict()
+for case, code, dofs, steps, stages, t, rss, load in rows:
+    by_case.setdefault(case, {})[code] = (int(dofs), int(steps), int(stages),
+                                          float(t), int(rss), load)
+print(f"{sys.argv[2]} MPI ranks; DoF*stages/s = DoFs x RK stages x steps / "
+      "RK wall time; RSS = peak resident memory summed over the ranks")
+print(f"{'case':9} {'code':15} {'DoFs':>9} {'steps':>5} {'RK time/s':>9} "
+      f"{'DoF*stages/s':>12} {'regolith/it':>11} {'RSS/DoF [B]':>11}  load(1,5,15 min)")
+for case, codes in by_case.items():
+    ref = codes.get("regolith")
+    for code, (dofs, steps, stages, t, rss, load) in codes.items():
+        thr = dofs * stages * steps / t
+        ratio = (ref[0] * ref[2] * ref[1] / ref[3]) / thr if ref else float("nan")
+        print(f"{case:9} {code:15} {dofs:9d} {steps:5d} {t:9.3f} {thr:12.4e} "
+              f"{ratio:11.2f} {rss / dofs:11.0f}  {load}")
+PY
+echo
+cat "$table"

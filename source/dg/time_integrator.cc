@@ -96,19 +96,21 @@ namespace regolith::dg
         return;
       }
 
+    // Stage i reads r_i (r_0 = w) and leaves r_{i+1} in stage_state.
     const unsigned int n = b.size();
-    op.apply(time, solution, stage_rate);
     for (unsigned int i = 0; i < n; ++i)
       {
-        if (i > 0)
-          op.apply(time + c[i] * dt, stage_state, stage_rate);
-        if (i + 1 < n)
-          {
-            stage_state = solution;
-            stage_state.add(a[i] * dt, stage_rate);
-            op.limit(stage_state);
-          }
-        solution.add(b[i] * dt, stage_rate);
+        const bool last = (i + 1 == n);
+        op.apply_low_storage_stage(time + c[i] * dt,
+                                   last ? 0. : a[i] * dt,
+                                   b[i] * dt,
+                                   !last,
+                                   i == 0 ? solution : stage_state,
+                                   stage_rate,
+                                   solution,
+                                   stage_state);
+        if (!last)
+          op.limit(stage_state);
       }
     op.limit(solution);
   }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // SPDX-FileCopyrightText: 2026 the regolith authors
+#include <regolith/base/number_types.h>
 #include <regolith/drivers/run_log.h>
 #include <regolith/drivers/run_reports.h>
 
@@ -160,6 +161,7 @@ namespace regolith::drivers
         << "  \"n_dofs\": " << r.n_dofs << ",\n"
         << "  \"n_steps\": " << r.n_steps << ",\n"
         << "  \"n_rk_stages\": " << r.n_rk_stages << ",\n"
+        << "  \"simd_lanes\": " << n_simd_lanes << ",\n"
         << "  \"final_time\": " << r.final_time << ",\n"
         << "  \"wall_time\": " << r.wall_time << ",\n"
         << "  \"time_stepping_time\": " << r.time_stepping_time << ",\n"

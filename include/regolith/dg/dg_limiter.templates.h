@@ -88,107 +88,130 @@ namespace regolith::dg
             volume += phi.JxW(q);
           }
         mean /= volume;
-        Number *dofs = phi.begin_dof_values();
+        Number            *dofs    = phi.begin_dof_values();
+        const unsigned int n_lanes = matrix_free.n_active_entries_per_cell_batch(cell);
 
-        for (unsigned int v = 0;
-             v < matrix_free.n_active_entries_per_cell_batch(cell);
-             ++v)
+        // Per lane: the cell mean, and whether it is admissible at all
+        // (an inadmissible mean is left to the unphysical-state guard).
+        // Lanes at and above n_lanes of a partially filled batch hold no
+        // cell and are not touched.
+        double w_mean[n_simd_lanes][n_components];
+        bool   good_mean[n_simd_lanes];
+        auto   internal_energy = [&](const double *w) {
+          double m2 = 0.;
+          for (unsigned int d = 0; d < dim; ++d)
+            m2 += w[1 + d] * w[1 + d];
+          return (w[dim + 1] - 0.5 * m2 / w[0]) / w[0];
+        };
+        bool any_good = false;
+        for (unsigned int v = 0; v < n_lanes; ++v)
           {
-            double w_mean[n_components];
             for (unsigned int c = 0; c < n_components; ++c)
-              w_mean[c] = mean[c][v];
-            auto internal_energy = [&](const double *w) {
-              double m2 = 0.;
-              for (unsigned int d = 0; d < dim; ++d)
-                m2 += w[1 + d] * w[1 + d];
-              return (w[dim + 1] - 0.5 * m2 / w[0]) / w[0];
-            };
-            if (!eos.is_admissible(w_mean[0], internal_energy(w_mean)))
-              continue; // the unphysical-state guard reports it
-            auto scale = [&](const double theta) {
-              for (unsigned int c = 0; c < n_components; ++c)
-                for (unsigned int i = 0; i < n; ++i)
-                  dofs[c * n + i][v] =
-                    w_mean[c] + theta * (dofs[c * n + i][v] - w_mean[c]);
-            };
+              w_mean[v][c] = mean[c][v];
+            good_mean[v] =
+              eos.is_admissible(w_mean[v][0], internal_energy(w_mean[v]));
+            any_good = any_good || good_mean[v];
+          }
+        if (!any_good)
+          continue;
+        // w <- w_mean + theta (w - w_mean) in one lane: keeps the mean.
+        auto scale = [&](const unsigned int v, const double theta) {
+          for (unsigned int c = 0; c < n_components; ++c)
+            for (unsigned int i = 0; i < n; ++i)
+              dofs[c * n + i][v] =
+                w_mean[v][c] + theta * (dofs[c * n + i][v] - w_mean[v][c]);
+        };
 
-            // Shock capturing: modal energy of rho p (Hennemann eqs. 35-36).
-            if (limiter.shock_capturing && k > 0)
-              {
-                for (unsigned int i = 0; i < n; ++i)
-                  {
-                    double w[n_components];
-                    for (unsigned int c = 0; c < n_components; ++c)
-                      w[c] = dofs[c * n + i][v];
-                    node_rho[i] = w[0];
-                    node_e[i]   = internal_energy(w);
-                  }
-                eos.pressure_and_sound_speed(n,
-                                             node_rho.data(),
-                                             node_e.data(),
-                                             node_p.data(),
-                                             node_c.data());
-                for (unsigned int i = 0; i < n; ++i)
-                  node_p[i] *= node_rho[i];
-                for (unsigned int j = 0; j < n; ++j)
-                  {
-                    modes[j] = 0.;
-                    for (unsigned int i = 0; i < n; ++i)
-                      modes[j] += inverse_vandermonde(j, i) * node_p[i];
-                  }
-                double total = 0., top = 0., below_top = 0., second = 0.;
-                for (unsigned int j = 0; j < n; ++j)
-                  {
-                    const double m2 = modes[j] * modes[j];
-                    total += m2;
-                    if (mode_degree[j] == k)
-                      top += m2;
-                    else
-                      below_top += m2;
-                    if (mode_degree[j] == k - 1)
-                      second += m2;
-                  }
-                const double energy =
-                  total > 0. ?
-                    std::max(top / total,
-                             below_top > 0. ? second / below_top : 0.) :
-                    0.;
-                double alpha = 1. / (1. + std::exp(-sharpness / threshold *
-                                                   (energy - threshold)));
-                alpha        = alpha < limiter.alpha_min ?
-                                 0. :
-                                 std::min(alpha, limiter.alpha_max);
-                if (alpha > 0.)
-                  scale(1. - alpha);
-                blending[matrix_free.get_cell_iterator(cell, v)
-                           ->active_cell_index()] = alpha;
-              }
-
-            if (!limiter.positivity)
-              continue;
-
-            // Zhang & Shu (2010): density, then internal energy, at the
-            // nodes and at the quadrature points of the cell integrals.
-            phi_q.reinit(cell);
-            for (unsigned int c = 0; c < n_components; ++c)
+        // Shock capturing: modal energy of rho p (Hennemann eqs. 35-36),
+        // one lane (one cell) at a time.
+        if (limiter.shock_capturing && k > 0)
+          for (unsigned int v = 0; v < n_lanes; ++v)
+            {
+              if (!good_mean[v])
+                continue;
               for (unsigned int i = 0; i < n; ++i)
-                phi_q.begin_dof_values()[c * n + i] = dofs[c * n + i];
-            phi_q.evaluate(dealii::EvaluationFlags::values);
+                {
+                  double w[n_components];
+                  for (unsigned int c = 0; c < n_components; ++c)
+                    w[c] = dofs[c * n + i][v];
+                  node_rho[i] = w[0];
+                  node_e[i]   = internal_energy(w);
+                }
+              eos.pressure_and_sound_speed(n,
+                                           node_rho.data(),
+                                           node_e.data(),
+                                           node_p.data(),
+                                           node_c.data());
+              for (unsigned int i = 0; i < n; ++i)
+                node_p[i] *= node_rho[i];
+              for (unsigned int j = 0; j < n; ++j)
+                {
+                  modes[j] = 0.;
+                  for (unsigned int i = 0; i < n; ++i)
+                    modes[j] += inverse_vandermonde(j, i) * node_p[i];
+                }
+              double total = 0., top = 0., below_top = 0., second = 0.;
+              for (unsigned int j = 0; j < n; ++j)
+                {
+                  const double m2 = modes[j] * modes[j];
+                  total += m2;
+                  if (mode_degree[j] == k)
+                    top += m2;
+                  else
+                    below_top += m2;
+                  if (mode_degree[j] == k - 1)
+                    second += m2;
+                }
+              const double energy =
+                total > 0. ?
+                  std::max(top / total,
+                           below_top > 0. ? second / below_top : 0.) :
+                  0.;
+              double alpha = 1. / (1. + std::exp(-sharpness / threshold *
+                                                 (energy - threshold)));
+              alpha        = alpha < limiter.alpha_min ?
+                               0. :
+                               std::min(alpha, limiter.alpha_max);
+              if (alpha > 0.)
+                scale(v, 1. - alpha);
+              blending[matrix_free.get_cell_iterator(cell, v)
+                         ->active_cell_index()] = alpha;
+            }
 
+        if (!limiter.positivity)
+          {
+            phi.set_dof_values(solution);
+            continue;
+          }
+
+        // Zhang & Shu (2010): density, then internal energy, at the nodes
+        // and at the quadrature points of the cell integrals. The blended
+        // polynomial of all lanes is evaluated at the points once per batch.
+        phi_q.reinit(cell);
+        for (unsigned int i = 0; i < n_components * n; ++i)
+          phi_q.begin_dof_values()[i] = dofs[i];
+        phi_q.evaluate(dealii::EvaluationFlags::values);
+        const Number *values_q = phi_q.begin_values();
+
+        for (unsigned int v = 0; v < n_lanes; ++v)
+          {
+            if (!good_mean[v])
+              continue;
+            const double *wm = w_mean[v];
+            // Node i < n, or quadrature point i - n.
             auto point = [&](const unsigned int i, double *w) {
               for (unsigned int c = 0; c < n_components; ++c)
-                w[c] =
-                  i < n ? dofs[c * n + i][v] : phi_q.get_value(i - n)[c][v];
+                w[c] = i < n ? dofs[c * n + i][v] :
+                               values_q[c * n_q + (i - n)][v];
             };
-            const double epsilon = 1e-10 * w_mean[0];
+            const double epsilon = 1e-10 * wm[0];
             double       theta   = 1.;
             for (unsigned int i = 0; i < n + n_q; ++i)
               {
                 double w[n_components];
                 point(i, w);
                 if (w[0] < epsilon)
-                  theta =
-                    std::min(theta, (w_mean[0] - epsilon) / (w_mean[0] - w[0]));
+                  theta = std::min(theta, (wm[0] - epsilon) / (wm[0] - w[0]));
               }
             // Energy: largest t with w_mean + t (w - w_mean) admissible,
             // found by bisection since e_min(rho) depends on the EOS.
@@ -199,10 +222,10 @@ namespace regolith::dg
                 point(i, w);
                 auto admissible = [&](const double t) {
                   for (unsigned int c = 0; c < n_components; ++c)
-                    x[c] = w_mean[c] + t * theta * (w[c] - w_mean[c]);
+                    x[c] = wm[c] + t * theta * (w[c] - wm[c]);
                   const double e_x = internal_energy(x);
                   return e_x > eos.minimum_internal_energy(x[0]) +
-                                 1e-10 * std::abs(internal_energy(w_mean));
+                                 1e-10 * std::abs(internal_energy(wm));
                 };
                 if (admissible(theta_e))
                   continue;
@@ -216,7 +239,7 @@ namespace regolith::dg
               }
             theta *= theta_e;
             if (theta < 1.)
-              scale(theta);
+              scale(v, theta);
           }
         phi.set_dof_values(solution);
       }

@@ -82,6 +82,26 @@ namespace regolith::dg
     virtual void
     apply(double time, const VectorType &src, VectorType &dst) const = 0;
 
+    /**
+     * One stage of a two-register low-storage Runge–Kutta scheme
+     * (Kennedy et al. 2000) with k = M^{-1} R(time, input):
+     * solution += b_dt k and, if @p update_next, next = solution + a_dt k
+     * (solution before its update). The inverse mass matrix and both vector
+     * updates run in one pass over the cells, each batch of DoFs while it
+     * is in cache. @p rate is work space (holds R). @p input may be the
+     * same vector as @p next or @p solution: it is only read before they
+     * are written.
+     */
+    virtual void
+    apply_low_storage_stage(double            time,
+                            double            a_dt,
+                            double            b_dt,
+                            bool              update_next,
+                            const VectorType &input,
+                            VectorType       &rate,
+                            VectorType       &solution,
+                            VectorType       &next) const = 0;
+
     /// L2 projection of a conserved-state function onto the DG space.
     virtual void
     project(const dealii::Function<dim> &conserved_state,

@@ -15,6 +15,7 @@
 #include <regolith/physics/conserved_state.h>
 #include <regolith/physics/numerical_flux.h>
 
+#include <functional>
 #include <limits>
 
 namespace regolith::dg
@@ -58,6 +59,16 @@ namespace regolith::dg
 
     void
     apply(double time, const VectorType &src, VectorType &dst) const override;
+
+    void
+    apply_low_storage_stage(double            time,
+                            double            a_dt,
+                            double            b_dt,
+                            bool              update_next,
+                            const VectorType &input,
+                            VectorType       &rate,
+                            VectorType       &solution,
+                            VectorType       &next) const override;
 
     void
     project(const dealii::Function<dim> &conserved_state,
@@ -249,6 +260,54 @@ namespace regolith::dg
                           this,
                           dst,
                           dst);
+  }
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::apply_low_storage_stage(const double      time,
+                                              const double      a_dt,
+                                              const double      b_dt,
+                                              const bool        update_next,
+                                              const VectorType &input,
+                                              VectorType       &rate,
+                                              VectorType       &solution,
+                                              VectorType       &next) const
+  {
+    evaluation_time = time;
+    matrix_free.loop(&DGOperator::local_apply_cell,
+                     &DGOperator::local_apply_face,
+                     &DGOperator::local_apply_boundary_face,
+                     this,
+                     rate,
+                     input,
+                     true,
+                     MatrixFreeType::DataAccessOnFaces::values,
+                     MatrixFreeType::DataAccessOnFaces::values);
+    // next <- M^{-1} rate per batch of cells; right after each batch, the
+    // updates on its (contiguous, locally owned) DoF range.
+    matrix_free.cell_loop(
+      &DGOperator::local_apply_inverse_mass,
+      this,
+      next,
+      rate,
+      std::function<void(unsigned int, unsigned int)>(),
+      [&](const unsigned int begin, const unsigned int end) {
+        double       *w  = solution.begin();
+        double       *kr = next.begin();
+        const double *kc = kr;
+        if (update_next)
+          for (unsigned int i = begin; i < end; ++i)
+            {
+              const double w_i = w[i], k_i = kc[i];
+              w[i]             = w_i + b_dt * k_i;
+              kr[i]            = w_i + a_dt * k_i;
+            }
+        else
+          for (unsigned int i = begin; i < end; ++i)
+            w[i] += b_dt * kc[i];
+      });
   }
 
 
