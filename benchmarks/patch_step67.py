@@ -7,7 +7,7 @@ Usage: patch_step67.py <step-67.cc> <output.cc> <dim> <degree> <refinements> <st
 Changes only run parameters, never the numerics: the dimension, degree and
 global refinements (test case 0, the isentropic vortex on [0,10]x[-5,5]^(d-1)
 with 4^d coarse cells); the loop stops after <steps> time steps; no VTU output
-(the errors are still printed). In 3D, test case 0 becomes the vortex tube
+(the errors are still printed, also at the end). In 3D, test case 0 becomes the vortex tube
 along z (the 2D solution, independent of z, zero z-momentum), since step-67
 defines it in 2D only.
 """
@@ -38,8 +38,9 @@ sub(r"while \(time < final_time - 1e-12\)",
 # Keep the error report of output_results(), drop the VTU writing.
 sub(r"\{\n(\s*)TimerOutput::Scope t\(timer, \"output\"\);",
     r'if (false)\n\1{\n\1TimerOutput::Scope t(timer, "output");')
-# After the loop: report the step count and the final time.
+# After the loop: the errors at the final time, the step count.
 sub(r"(\n\s*)timer\.print_wall_time_statistics\(MPI_COMM_WORLD\);",
+    r"\1output_results(1);"
     r'\1pcout << "Benchmark: " << timestep_number << " steps, final time " '
     r'<< time << ", last dt " << time_step << std::endl;'
     r"\1timer.print_wall_time_statistics(MPI_COMM_WORLD);")

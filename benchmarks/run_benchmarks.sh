@@ -8,23 +8,30 @@
 #             (benchmarks/isentropic_vortex_3d_p3.prm)
 # step-67 comes from Debian's libdeal.ii-doc, patched only in its run
 # parameters (benchmarks/patch_step67.py) and built twice: as shipped and
-# with the SIMD treatment regolith uses (cmake/simd.cmake). regolith is built
-# with REGOLITH_SIMD=auto in build-simd/ (and the plain build in build/ is
-# run too, if it exists). Prints DoF*stages/s, the ratios and peak RSS/DoF.
+# with the SIMD treatment regolith uses (cmake/simd.cmake), in
+# build-step67-{stock,simd}-<dim>d-p<degree>/. regolith runs from build/
+# (the default REGOLITH_SIMD=auto; configured and built if missing), and,
+# with CODES including regolith-plain, from build-plain/ (REGOLITH_SIMD=off).
+# Prints DoF*stages/s, the ratios and peak RSS/DoF.
 #
 # Usage: benchmarks/run_benchmarks.sh            (all cases)
-# Environment: RANKS (2), STEPS (20), CASES ("vortex2d vortex3d"),
-#              CODES ("step67 step67-simd regolith-plain regolith")
+# Environment: RANKS (2), STEPS (20), REPEAT (1; the table shows the fastest
+#              of the runs of each code), CASES ("vortex2d vortex3d"),
+#              CODES ("step67 step67-simd regolith"; add regolith-plain)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 ranks=${RANKS:-2}
 steps=${STEPS:-20}
 cases=${CASES:-"vortex2d vortex3d"}
-codes=${CODES:-"step67 step67-simd regolith-plain regolith"}
+codes=${CODES:-"step67 step67-simd regolith"}
 jobs=${JOBS:-2}
+repeats=${REPEAT:-1}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export OMPI_MCA_rmaps_base_oversubscribe=1
 step67_src=/usr/share/doc/libdeal.ii-doc/examples/step-67/step-67.cc
+case " $codes " in
+  *" step67"*) "$top/scripts/install_dependencies.sh" --benchmarks ;;
+esac
 out="$top/benchmark_results"
 mkdir -p "$out"
 table="$out/table.txt"
@@ -39,13 +46,13 @@ case_setup() {
   esac
 }
 
-build_regolith() { # <build dir> <REGOLITH_SIMD>
-  if [ ! -x "$1/regolith" ] || [ -n "${REBUILD:-}" ]; then
+build_regolith() { # <build dir> <REGOLITH_SIMD>: configure if new, make
+  if [ ! -f "$1/CMakeCache.txt" ]; then
     cmake -S "$top" -B "$1" -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DREGOLITH_SIMD="$2" > "$1.log" 2>&1
-    cmake --build "$1" --target regolith -j "$jobs" >> "$1.log" 2>&1 ||
-      { tail -30 "$1.log"; exit 1; }
   fi
+  cmake --build "$1" --target regolith -j "$jobs" >> "$1.log" 2>&1 ||
+    { tail -30 "$1.log"; exit 1; }
 }
 
 build_step67() { # <build dir> <REGOLITH_SIMD> ; uses dim degree refinements
@@ -108,25 +115,29 @@ print(case, code, dofs, steps, 5, rk_time, rss, load.replace(" ", ""))
 PY
 }
 
+# Build everything a case needs first, then run the codes in turn, REPEAT
+# times (interleaved, so that a change of the machine's load hits all).
 for case in $cases; do
   case_setup "$case"
   for code in $codes; do
-    echo "== $case: $code ($(uptime | sed 's/.*load average: /load /'))"
     case $code in
-      step67)
-        build_step67 "$top/build-step67-stock-${dim}d-p$degree" off
-        run_step67 "$code" "$top/build-step67-stock-${dim}d-p$degree/step-67" ;;
-      step67-simd)
-        build_step67 "$top/build-step67-simd-${dim}d-p$degree" auto
-        run_step67 "$code" "$top/build-step67-simd-${dim}d-p$degree/step-67" ;;
-      regolith-plain)
-        [ -x "$top/build/regolith" ] || { echo "   (no plain build in build/, skipped)"; continue; }
-        run_regolith "$code" "$top/build/regolith" ;;
-      regolith)
-        build_regolith "$top/build-simd" auto
-        run_regolith "$code" "$top/build-simd/regolith" ;;
+      step67) build_step67 "$top/build-step67-stock-${dim}d-p$degree" off ;;
+      step67-simd) build_step67 "$top/build-step67-simd-${dim}d-p$degree" auto ;;
+      regolith-plain) build_regolith "$top/build-plain" off ;;
+      regolith) build_regolith "$top/build" auto ;;
     esac
-    tail -1 "$out/rows.txt"
+  done
+  for repeat in $(seq "$repeats"); do
+    for code in $codes; do
+      echo "== $case: $code, run $repeat ($(uptime | sed 's/.*load average: /load /'))"
+      case $code in
+        step67) run_step67 "$code" "$top/build-step67-stock-${dim}d-p$degree/step-67" ;;
+        step67-simd) run_step67 "$code" "$top/build-step67-simd-${dim}d-p$degree/step-67" ;;
+        regolith-plain) run_regolith "$code" "$top/build-plain/regolith" ;;
+        regolith) run_regolith "$code" "$top/build/regolith" ;;
+      esac
+      tail -1 "$out/rows.txt"
+    done
   done
 done
 
@@ -135,19 +146,25 @@ import collections, sys
 rows = [l.split() for l in open(sys.argv[1]) if l.strip()]
 by_case = collections.OrderedDict()
 for case, code, dofs, steps, stages, t, rss, load in rows:
-    by_case.setdefault(case, {})[code] = (int(dofs), int(steps), int(stages),
-                                          float(t), int(rss), load)
+    old = by_case.setdefault(case, {}).get(code)
+    if old is None or float(t) < old[3]:
+        n = (old[6] if old else 0) + 1
+        by_case[case][code] = (int(dofs), int(steps), int(stages), float(t),
+                               int(rss), load, n)
+    else:
+        by_case[case][code] = old[:6] + (old[6] + 1,)
 print(f"{sys.argv[2]} MPI ranks; DoF*stages/s = DoFs x RK stages x steps / "
-      "RK wall time; RSS = peak resident memory summed over the ranks")
+      "RK wall time (fastest of the runs); RSS = peak resident memory "
+      "summed over the ranks; load = uptime's at that run")
 print(f"{'case':9} {'code':15} {'DoFs':>9} {'steps':>5} {'RK time/s':>9} "
-      f"{'DoF*stages/s':>12} {'regolith/it':>11} {'RSS/DoF [B]':>11}  load(1,5,15 min)")
+      f"{'DoF*stages/s':>12} {'regolith/it':>11} {'RSS/DoF [B]':>11} runs  load(1,5,15 min)")
 for case, codes in by_case.items():
     ref = codes.get("regolith")
-    for code, (dofs, steps, stages, t, rss, load) in codes.items():
+    for code, (dofs, steps, stages, t, rss, load, n) in codes.items():
         thr = dofs * stages * steps / t
         ratio = (ref[0] * ref[2] * ref[1] / ref[3]) / thr if ref else float("nan")
         print(f"{case:9} {code:15} {dofs:9d} {steps:5d} {t:9.3f} {thr:12.4e} "
-              f"{ratio:11.2f} {rss / dofs:11.0f}  {load}")
+              f"{ratio:11.2f} {rss / dofs:11.0f} {n:4d}  {load}")
 PY
 echo
 cat "$table"
