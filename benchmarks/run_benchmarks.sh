@@ -47,12 +47,13 @@ case_setup() {
 }
 
 build_regolith() { # <build dir> <REGOLITH_SIMD>: configure if new, make
+  mkdir -p "$1"
   if [ ! -f "$1/CMakeCache.txt" ]; then
     cmake -S "$top" -B "$1" -DCMAKE_BUILD_TYPE=Release \
-      -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DREGOLITH_SIMD="$2" > "$1.log" 2>&1
+      -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DREGOLITH_SIMD="$2" > "$1/benchmark-build.log" 2>&1
   fi
-  cmake --build "$1" --target regolith -j "$jobs" >> "$1.log" 2>&1 ||
-    { tail -30 "$1.log"; exit 1; }
+  cmake --build "$1" --target regolith -j "$jobs" >> "$1/benchmark-build.log" 2>&1 ||
+    { tail -30 "$1/benchmark-build.log"; exit 1; }
 }
 
 build_step67() { # <build dir> <REGOLITH_SIMD> ; uses dim degree refinements
@@ -67,8 +68,8 @@ build_step67() { # <build dir> <REGOLITH_SIMD> ; uses dim degree refinements
   rm -f "$1/step-67.cc.new"
   cmake -S "$top/benchmarks/step67" -B "$1" -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DSTEP67_SOURCE="$1/step-67.cc" \
-    -DSTEP67_DIMENSION="$dim" -DREGOLITH_SIMD="$2" > "$1.log" 2>&1
-  cmake --build "$1" -j "$jobs" >> "$1.log" 2>&1 || { tail -30 "$1.log"; exit 1; }
+    -DSTEP67_DIMENSION="$dim" -DREGOLITH_SIMD="$2" > "$1/benchmark-build.log" 2>&1
+  cmake --build "$1" -j "$jobs" >> "$1/benchmark-build.log" 2>&1 || { tail -30 "$1/benchmark-build.log"; exit 1; }
 }
 
 run_regolith() { # <code> <exe>
