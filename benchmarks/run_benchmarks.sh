@@ -12,12 +12,14 @@
 # build-step67-{stock,simd}-<dim>d-p<degree>/. regolith runs from build/
 # (the default REGOLITH_SIMD=auto; configured and built if missing), and,
 # with CODES including regolith-plain, from build-plain/ (REGOLITH_SIMD=off).
-# Prints DoF*stages/s, the ratios and peak RSS/DoF.
+# Prints DoF*stages/s, the ratios and peak RSS/DoF; results and the table
+# in benchmark_results/np<RANKS>/.
 #
 # Usage: benchmarks/run_benchmarks.sh            (all cases)
 # Environment: RANKS (2), STEPS (20), REPEAT (1; the table shows the fastest
 #              of the runs of each code), CASES ("vortex2d vortex3d"),
-#              CODES ("step67 step67-simd regolith"; add regolith-plain)
+#              CODES ("step67 step67-simd regolith"; add regolith-plain),
+#              APPEND (set: keep the rows of earlier calls in the table)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 ranks=${RANKS:-2}
@@ -32,10 +34,10 @@ step67_src=/usr/share/doc/libdeal.ii-doc/examples/step-67/step-67.cc
 case " $codes " in
   *" step67"*) "$top/scripts/install_dependencies.sh" --benchmarks ;;
 esac
-out="$top/benchmark_results"
+out="$top/benchmark_results/np$ranks"
 mkdir -p "$out"
 table="$out/table.txt"
-: > "$out/rows.txt"
+[ -n "${APPEND:-}" ] || : > "$out/rows.txt"
 
 # case -> prm, step-67 dimension, degree, global refinements
 case_setup() {
@@ -62,7 +64,7 @@ build_step67() { # <build dir> <REGOLITH_SIMD> ; uses dim degree refinements
   fi
   mkdir -p "$1"
   python3 "$top/benchmarks/patch_step67.py" "$step67_src" "$1/step-67.cc.new" \
-    "$dim" "$degree" "$refinements" "$steps"
+    "$dim" "$degree" "$refinements"
   # Keep the timestamp (and ccache) when nothing changed.
   cmp -s "$1/step-67.cc.new" "$1/step-67.cc" || mv "$1/step-67.cc.new" "$1/step-67.cc"
   rm -f "$1/step-67.cc.new"
@@ -96,7 +98,7 @@ run_step67() { # <code> <exe>
   local dir="$out/${case}_$1"
   mkdir -p "$dir"
   rm -f "$dir/rss"
-  (cd "$dir" && mpirun -np "$ranks" python3 "$top/benchmarks/measure_rss.py" \
+  (cd "$dir" && STEP67_STEPS=$steps mpirun -np "$ranks" -x STEP67_STEPS python3 "$top/benchmarks/measure_rss.py" \
     "$dir/rss" "$2" > "$dir/log" 2>&1) || { tail -20 "$dir/log"; exit 1; }
   python3 - "$dir" "$1" "$case" "$(uptime | sed 's/.*load average: //')" \
     >> "$out/rows.txt" <<'PY'
