@@ -88,8 +88,9 @@ namespace regolith::dg
             volume += phi.JxW(q);
           }
         mean /= volume;
-        Number            *dofs    = phi.begin_dof_values();
-        const unsigned int n_lanes = matrix_free.n_active_entries_per_cell_batch(cell);
+        Number            *dofs = phi.begin_dof_values();
+        const unsigned int n_lanes =
+          matrix_free.n_active_entries_per_cell_batch(cell);
 
         // Per lane: the cell mean, and whether it is admissible at all
         // (an inadmissible mean is left to the unphysical-state guard).
@@ -167,11 +168,12 @@ namespace regolith::dg
                   std::max(top / total,
                            below_top > 0. ? second / below_top : 0.) :
                   0.;
-              double alpha = 1. / (1. + std::exp(-sharpness / threshold *
-                                                 (energy - threshold)));
-              alpha        = alpha < limiter.alpha_min ?
-                               0. :
-                               std::min(alpha, limiter.alpha_max);
+              double alpha =
+                1. /
+                (1. + std::exp(-sharpness / threshold * (energy - threshold)));
+              alpha = alpha < limiter.alpha_min ?
+                        0. :
+                        std::min(alpha, limiter.alpha_max);
               if (alpha > 0.)
                 scale(v, 1. - alpha);
               blending[matrix_free.get_cell_iterator(cell, v)
@@ -201,8 +203,8 @@ namespace regolith::dg
             // Node i < n, or quadrature point i - n.
             auto point = [&](const unsigned int i, double *w) {
               for (unsigned int c = 0; c < n_components; ++c)
-                w[c] = i < n ? dofs[c * n + i][v] :
-                               values_q[c * n_q + (i - n)][v];
+                w[c] =
+                  i < n ? dofs[c * n + i][v] : values_q[c * n_q + (i - n)][v];
             };
             const double epsilon = 1e-10 * wm[0];
             double       theta   = 1.;

@@ -287,27 +287,27 @@ namespace regolith::dg
                      MatrixFreeType::DataAccessOnFaces::values);
     // next <- M^{-1} rate per batch of cells; right after each batch, the
     // updates on its (contiguous, locally owned) DoF range.
-    matrix_free.cell_loop(
-      &DGOperator::local_apply_inverse_mass,
-      this,
-      next,
-      rate,
-      std::function<void(unsigned int, unsigned int)>(),
-      [&](const unsigned int begin, const unsigned int end) {
-        double       *w  = solution.begin();
-        double       *kr = next.begin();
-        const double *kc = kr;
-        if (update_next)
-          for (unsigned int i = begin; i < end; ++i)
-            {
-              const double w_i = w[i], k_i = kc[i];
-              w[i]             = w_i + b_dt * k_i;
-              kr[i]            = w_i + a_dt * k_i;
-            }
-        else
-          for (unsigned int i = begin; i < end; ++i)
-            w[i] += b_dt * kc[i];
-      });
+    matrix_free.cell_loop(&DGOperator::local_apply_inverse_mass,
+                          this,
+                          next,
+                          rate,
+                          std::function<void(unsigned int, unsigned int)>(),
+                          [&](const unsigned int begin,
+                              const unsigned int end) {
+                            double       *w  = solution.begin();
+                            double       *kr = next.begin();
+                            const double *kc = kr;
+                            if (update_next)
+                              for (unsigned int i = begin; i < end; ++i)
+                                {
+                                  const double w_i = w[i], k_i = kc[i];
+                                  w[i]  = w_i + b_dt * k_i;
+                                  kr[i] = w_i + a_dt * k_i;
+                                }
+                            else
+                              for (unsigned int i = begin; i < end; ++i)
+                                w[i] += b_dt * kc[i];
+                          });
   }
 
 
