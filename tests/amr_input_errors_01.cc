@@ -79,10 +79,11 @@ main(int argc, char **argv)
            valid + "subsection Mesh refinement\n  set Criteria = shock "
                    "indicator\nend\nsubsection Discretization\n  set "
                    "Polynomial degree = 2\nend\n");
-  run_case("shock indicator at degree 1",
+  run_case("shock indicator at degree 0",
            valid + "subsection Mesh refinement\n  set Criteria = shock "
                    "indicator\nend\nsubsection Shock capturing\n  set "
-                   "Indicator blending = true\nend\n");
+                   "Indicator blending = true\nend\nsubsection "
+                   "Discretization\n  set Polynomial degree = 0\nend\n");
   run_case("local refinements in 1D",
            "set Dimension = 1\nsubsection Geometry\n  set Local refinements "
            "= 1\nend\nsubsection Output\n  set Output directory = "

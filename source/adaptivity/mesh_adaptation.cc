@@ -151,7 +151,7 @@ namespace regolith::adaptivity
                       "density gradient, pressure gradient: Loehner's "
                       "normalised second difference of the cell means; "
                       "shock indicator: the shock-capturing blending factor "
-                      "over its maximum (degree >= 2).");
+                      "over its maximum (degree >= 1).");
     prm.declare_entry("Strategy",
                       "thresholds",
                       Patterns::Selection("thresholds|fixed fraction"),

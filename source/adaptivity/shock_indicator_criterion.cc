@@ -11,10 +11,10 @@ namespace regolith::adaptivity
     const unsigned int         degree)
     : alpha_max(limiter.alpha_max)
   {
-    check_input(degree >= 2,
+    check_input(degree >= 1,
                 "Mesh refinement/Criteria",
                 "'shock indicator' needs Discretization/Polynomial degree "
-                ">= 2 (at degree 1 the modal indicator flags every cell)");
+                ">= 1 (degree 0 has no modal indicator)");
     check_input(limiter.shock_capturing && limiter.alpha_max > 0.,
                 "Mesh refinement/Criteria",
                 "'shock indicator' needs Shock capturing/Indicator blending "
