@@ -48,11 +48,17 @@ case_setup() {
   esac
 }
 
+# ccache speeds up rebuilds where it is installed; it is not required.
+launcher=()
+if command -v ccache > /dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+
 build_regolith() { # <build dir> <REGOLITH_SIMD>: configure if new, make
   mkdir -p "$1"
   if [ ! -f "$1/CMakeCache.txt" ]; then
     cmake -S "$top" -B "$1" -DCMAKE_BUILD_TYPE=Release \
-      -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DREGOLITH_SIMD="$2" > "$1/benchmark-build.log" 2>&1
+      "${launcher[@]}" -DREGOLITH_SIMD="$2" > "$1/benchmark-build.log" 2>&1
   fi
   cmake --build "$1" --target regolith -j "$jobs" >> "$1/benchmark-build.log" 2>&1 ||
     { tail -30 "$1/benchmark-build.log"; exit 1; }
@@ -69,7 +75,7 @@ build_step67() { # <build dir> <REGOLITH_SIMD> ; uses dim degree refinements
   cmp -s "$1/step-67.cc.new" "$1/step-67.cc" || mv "$1/step-67.cc.new" "$1/step-67.cc"
   rm -f "$1/step-67.cc.new"
   cmake -S "$top/benchmarks/step67" -B "$1" -DCMAKE_BUILD_TYPE=Release \
-    -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DSTEP67_SOURCE="$1/step-67.cc" \
+    "${launcher[@]}" -DSTEP67_SOURCE="$1/step-67.cc" \
     -DSTEP67_DIMENSION="$dim" -DREGOLITH_SIMD="$2" > "$1/benchmark-build.log" 2>&1
   cmake --build "$1" -j "$jobs" >> "$1/benchmark-build.log" 2>&1 || { tail -30 "$1/benchmark-build.log"; exit 1; }
 }
