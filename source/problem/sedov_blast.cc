@@ -31,7 +31,7 @@ namespace regolith::problem
         (W * W - gamma * P / G);
       const double dG = -G * (dU + (n - 1) * U / xi) / W;
       const double dP = P * (gamma * dG / G - 2. * a / W);
-      return {dG, dU, dP};
+      return {{dG, dU, dP}};
     }
   } // namespace
 
@@ -60,9 +60,9 @@ namespace regolith::problem
     G.resize(n_steps + 1);
     U.resize(n_steps + 1);
     P.resize(n_steps + 1);
-    Similarity y     = {(gamma + 1.) / (gamma - 1.),
+    Similarity y     = {{(gamma + 1.) / (gamma - 1.),
                         2. / (gamma + 1.),
-                        2. / (gamma + 1.)};
+                        2. / (gamma + 1.)}};
     const auto store = [&](const unsigned int i) {
       G[i] = y[0];
       U[i] = y[1];
@@ -70,7 +70,7 @@ namespace regolith::problem
     };
     store(n_steps);
     const auto axpy = [](const Similarity &y, double h, const Similarity &k) {
-      return Similarity{y[0] + h * k[0], y[1] + h * k[1], y[2] + h * k[2]};
+      return Similarity{{y[0] + h * k[0], y[1] + h * k[1], y[2] + h * k[2]}};
     };
     for (unsigned int i = n_steps; i > 0; --i)
       {
