@@ -18,7 +18,8 @@
 # Usage: benchmarks/run_benchmarks.sh            (all cases)
 # Environment: RANKS (2), STEPS (20), REPEAT (1; the table shows the fastest
 #              of the runs of each code), CASES ("vortex2d vortex3d"),
-#              CODES ("step67 step67-simd regolith"; add regolith-plain),
+#              CODES ("step67 step67-simd regolith"; add regolith-plain,
+#              and regolith-cell: build/ with Cell-centric stages = true),
 #              APPEND (set: keep the rows of earlier calls in the table)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -80,12 +81,14 @@ build_step67() { # <build dir> <REGOLITH_SIMD> ; uses dim degree refinements
   cmake --build "$1" -j "$jobs" >> "$1/benchmark-build.log" 2>&1 || { tail -30 "$1/benchmark-build.log"; exit 1; }
 }
 
-run_regolith() { # <code> <exe>
+run_regolith() { # <code> <exe> [extra --set argument]
   local dir="$out/${case}_$1"
+  local extra=()
+  [ $# -lt 3 ] || extra=(--set "$3")
   mkdir -p "$dir"
   rm -f "$dir/rss"
   mpirun -np "$ranks" python3 "$top/benchmarks/measure_rss.py" "$dir/rss" \
-    "$2" "$top/benchmarks/$prm" \
+    "$2" "$top/benchmarks/$prm" "${extra[@]}" \
     --set "Time stepping/Maximum number of steps=$steps" \
     --set "Output/Output directory=$dir" > "$dir/log" 2>&1 ||
     { tail -20 "$dir/log"; exit 1; }
@@ -133,7 +136,7 @@ for case in $cases; do
       step67) build_step67 "$top/build-step67-stock-${dim}d-p$degree" off ;;
       step67-simd) build_step67 "$top/build-step67-simd-${dim}d-p$degree" auto ;;
       regolith-plain) build_regolith "$top/build-plain" off ;;
-      regolith) build_regolith "$top/build" auto ;;
+      regolith | regolith-cell) build_regolith "$top/build" auto ;;
     esac
   done
   for repeat in $(seq "$repeats"); do
@@ -144,6 +147,8 @@ for case in $cases; do
         step67-simd) run_step67 "$code" "$top/build-step67-simd-${dim}d-p$degree/step-67" ;;
         regolith-plain) run_regolith "$code" "$top/build-plain/regolith" ;;
         regolith) run_regolith "$code" "$top/build/regolith" ;;
+        regolith-cell) run_regolith "$code" "$top/build/regolith" \
+          "Discretization/Cell-centric stages=true" ;;
       esac
       tail -1 "$out/rows.txt"
     done

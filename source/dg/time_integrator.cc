@@ -96,8 +96,34 @@ namespace regolith::dg
         return;
       }
 
-    // Stage i reads r_i (r_0 = w) and leaves r_{i+1} in stage_state.
     const unsigned int n = b.size();
+    if (op.has_cell_centric_stages())
+      {
+        // Neighbours read r_i while a cell writes, so r_i and r_{i+1}
+        // alternate between the two work vectors; w^n moves into one of
+        // them and the first stage writes w afresh (as in deal.II step-76).
+        stage_rate.swap(solution);
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            const bool  last  = (i + 1 == n);
+            VectorType &input = (i % 2 == 0) ? stage_rate : stage_state;
+            VectorType &next  = (i % 2 == 0) ? stage_state : stage_rate;
+            op.apply_cell_centric_stage(time + c[i] * dt,
+                                        last ? 0. : a[i] * dt,
+                                        b[i] * dt,
+                                        i == 0,
+                                        last,
+                                        input,
+                                        next,
+                                        solution);
+            if (!last)
+              op.limit(next);
+          }
+        op.limit(solution);
+        return;
+      }
+
+    // Stage i reads r_i (r_0 = w) and leaves r_{i+1} in stage_state.
     for (unsigned int i = 0; i < n; ++i)
       {
         const bool last = (i + 1 == n);

@@ -44,6 +44,17 @@ namespace regolith::drivers
                       "HLLC",
                       Patterns::Selection(physics::numerical_flux_names()),
                       "Flux on cell faces; both use the EOS's sound speed.");
+    prm.declare_entry(
+      "Cell-centric stages",
+      "false",
+      Patterns::Bool(),
+      "true: with the low-storage schemes on meshes without hanging faces, "
+      "compute each Runge-Kutta stage in one pass over the cells (each "
+      "interior face integrated from both sides; inverse mass matrix and "
+      "vector updates per cell): half the memory traffic, more arithmetic "
+      "(slower on the benchmarks of doc/performance.md). false, or a mesh "
+      "with hanging faces: the face-centric loop, then the inverse mass "
+      "and the updates. The results agree to round-off.");
     prm.leave_subsection();
 
     dg::LimiterSettings::declare_parameters(prm);
@@ -155,6 +166,7 @@ namespace regolith::drivers
     prm.enter_subsection("Discretization");
     degree = prm.get_integer("Polynomial degree");
     flux   = physics::parse_numerical_flux(prm.get("Numerical flux"));
+    cell_centric_stages = prm.get_bool("Cell-centric stages");
     prm.leave_subsection();
 
     limiter.parse_parameters(prm);
@@ -216,6 +228,7 @@ namespace regolith::drivers
     settings.flux       = flux;
     settings.boundaries = problem.boundaries;
     settings.limiter    = limiter;
+    settings.cell_centric_stages = cell_centric_stages;
     const auto op       = dg::create_dg_operator<dim>(degree, settings);
     op->reinit(mapping, dof_handler);
 

@@ -160,7 +160,7 @@ namespace regolith::dg
                     top += m2;
                   else
                     below_top += m2;
-                  if (mode_degree[j] == k - 1)
+                  if (static_cast<int>(mode_degree[j]) == k - 1)
                     second += m2;
                 }
               // Hennemann et al. (2021), eq. 36. The second term (the

@@ -52,6 +52,9 @@ namespace regolith::dg
     physics::NumericalFlux  flux = physics::NumericalFlux::hllc;
     BoundaryDescriptor<dim> boundaries;
     LimiterSettings         limiter;
+    /// Use cell-centric stages (apply_cell_centric_stage()) where the mesh
+    /// allows them: no hanging faces.
+    bool cell_centric_stages = false;
   };
 
 
@@ -101,6 +104,35 @@ namespace regolith::dg
                             VectorType       &rate,
                             VectorType       &solution,
                             VectorType       &next) const = 0;
+
+    /**
+     * True if apply_cell_centric_stage() may be called: requested in the
+     * settings and the mesh of the last reinit() has no hanging faces.
+     */
+    virtual bool
+    has_cell_centric_stages() const = 0;
+
+    /**
+     * The same low-storage stage as apply_low_storage_stage(), but in one
+     * loop over the cells: each cell computes its own face integrals (each
+     * interior face twice, once from each side), applies the inverse mass
+     * matrix and updates its DoFs, so the rate vector and the extra passes
+     * over memory disappear (Kronbichler & Kormann 2019, "element-centric
+     * loops"; deal.II step-76). Because neighbours read @p input while the
+     * cell writes, @p input must not be @p next or @p solution. In the
+     * first stage the stage's initial solution w is taken from @p input
+     * (the content of @p solution is overwritten); later stages update
+     * @p solution in place. With @p last_stage, @p next is not written.
+     */
+    virtual void
+    apply_cell_centric_stage(double            time,
+                             double            a_dt,
+                             double            b_dt,
+                             bool              first_stage,
+                             bool              last_stage,
+                             const VectorType &input,
+                             VectorType       &next,
+                             VectorType       &solution) const = 0;
 
     /// L2 projection of a conserved-state function onto the DG space.
     virtual void

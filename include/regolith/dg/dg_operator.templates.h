@@ -10,6 +10,7 @@
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/matrix_free/fe_evaluation.h>
 #include <deal.II/matrix_free/operators.h>
+#include <deal.II/matrix_free/tools.h>
 
 #include <regolith/dg/dg_operator.h>
 #include <regolith/physics/conserved_state.h>
@@ -20,6 +21,55 @@
 
 namespace regolith::dg
 {
+  /**
+   * The two-register update of a low-storage Runge–Kutta stage on @p n
+   * entries, with k in @p next on entry: w += b k and, if @p update_next,
+   * next = w + a k (w before its update). Written with VectorizedNumber:
+   * deal.II's -O2 does not vectorize such loops by itself.
+   */
+  inline void
+  low_storage_update(const unsigned int n,
+                     const double       a,
+                     const double       b,
+                     const bool         update_next,
+                     double            *w,
+                     double            *next)
+  {
+    constexpr unsigned int width = VectorizedNumber::size();
+    const VectorizedNumber a_v(a), b_v(b);
+    unsigned int           i = 0;
+    if (update_next)
+      {
+        for (; i + width <= n; i += width)
+          {
+            VectorizedNumber w_i, k_i;
+            w_i.load(w + i);
+            k_i.load(next + i);
+            (w_i + b_v * k_i).store(w + i);
+            (w_i + a_v * k_i).store(next + i);
+          }
+        for (; i < n; ++i)
+          {
+            const double w_i = w[i], k_i = next[i];
+            w[i]             = w_i + b * k_i;
+            next[i]          = w_i + a * k_i;
+          }
+      }
+    else
+      {
+        for (; i + width <= n; i += width)
+          {
+            VectorizedNumber w_i, k_i;
+            w_i.load(w + i);
+            k_i.load(next + i);
+            (w_i + b_v * k_i).store(w + i);
+          }
+        for (; i < n; ++i)
+          w[i] += b * next[i];
+      }
+  }
+
+
   /**
    * DG operator of polynomial degree k. Cell and face integrals use
    * k + 2 Gauss points per direction (over-integration of the nonlinear
@@ -69,6 +119,22 @@ namespace regolith::dg
                             VectorType       &rate,
                             VectorType       &solution,
                             VectorType       &next) const override;
+
+    bool
+    has_cell_centric_stages() const override
+    {
+      return cell_centric;
+    }
+
+    void
+    apply_cell_centric_stage(double            time,
+                             double            a_dt,
+                             double            b_dt,
+                             bool              first_stage,
+                             bool              last_stage,
+                             const VectorType &input,
+                             VectorType       &next,
+                             VectorType       &solution) const override;
 
     void
     project(const dealii::Function<dim> &conserved_state,
@@ -127,6 +193,38 @@ namespace regolith::dg
                              const VectorType &src,
                              const CellRange  &cell_range) const;
 
+    /// The cells of apply_cell_centric_stage().
+    void
+    local_apply_cell_centric_stage(VectorType       &next,
+                                   const VectorType &src,
+                                   VectorType       &solution,
+                                   double            a_dt,
+                                   double            b_dt,
+                                   bool              first_stage,
+                                   bool              last_stage,
+                                   const CellRange  &cell_range) const;
+
+    /**
+     * Submits the flux of the Euler equations at the quadrature points of
+     * @p phi, which holds the values of the cell; the cell part of R.
+     */
+    void
+    submit_cell_flux(CellEvaluation &phi) const;
+
+    /**
+     * The numerical flux, with the normal of @p phi_m, at the points of an
+     * interior face whose two sides hold their values; into fluxes.
+     */
+    void
+    compute_interior_fluxes(const FaceEvaluation &phi_m,
+                            const FaceEvaluation &phi_p) const;
+
+    /// The flux out of the domain at the points of a boundary face (values
+    /// of the interior side in @p phi) with boundary id @p id; into fluxes.
+    void
+    compute_boundary_fluxes(const FaceEvaluation            &phi,
+                            const dealii::types::boundary_id id) const;
+
     /**
      * Fills density, internal energy, pressure and sound speed at the @p n
      * points of @p values, with one EOS call for the batch.
@@ -148,11 +246,15 @@ namespace regolith::dg
     OperatorSettings<dim> settings;
     MatrixFreeType        matrix_free;
     mutable double        evaluation_time = 0.;
+    bool                  cell_centric    = false;
 
     // Scratch space per batch, sized once in reinit(): no allocation in the
     // loops. The loops run without threads (MPI parallelism only).
-    mutable dealii::AlignedVector<StateTensor> values_m, values_p;
+    mutable dealii::AlignedVector<StateTensor> values_m, values_p, fluxes;
     mutable dealii::AlignedVector<Number>      rho, e, p_m, p_p, c_m, c_p;
+    mutable dealii::AlignedVector<Number>      cell_rate;
+    mutable dealii::AlignedVector<dealii::Tensor<1, dim, Number>> velocities;
+    mutable dealii::Vector<double>             boundary_value;
 
     // Limiter data (dg_limiter.templates.h): the inverse Vandermonde matrix
     // of the Legendre modes at the nodes, each mode's degree, scratch.
@@ -189,6 +291,14 @@ namespace regolith::dg
       update_values;
     data.mapping_update_flags_boundary_faces =
       data.mapping_update_flags_inner_faces;
+    // Cell-centric stages need the faces seen from each cell and cell
+    // batches whose lanes share their boundary ids; FEFaceEvaluation's
+    // per-cell faces know no hanging faces in deal.II 9.4.
+    cell_centric = settings.cell_centric_stages &&
+                   !dof_handler.get_triangulation().has_hanging_nodes();
+    if (cell_centric)
+      MatrixFreeTools::categorize_by_boundary_ids(
+        dof_handler.get_triangulation(), data);
 
     // The vector forms of reinit(): one DoFHandler, two quadratures.
     AffineConstraints<double> no_constraints;
@@ -201,10 +311,13 @@ namespace regolith::dg
     matrix_free.reinit(mapping, dof_handlers, constraints, quadratures, data);
 
     const unsigned int n_q_max = Utilities::pow(n_q_1d, dim);
-    for (auto *v : {&values_m, &values_p})
+    for (auto *v : {&values_m, &values_p, &fluxes})
       v->resize(n_q_max);
     for (auto *v : {&rho, &e, &p_m, &p_p, &c_m, &c_p})
       v->resize(n_q_max);
+    cell_rate.resize(CellEvaluation::static_dofs_per_cell);
+    velocities.resize(n_q_max);
+    boundary_value.reinit(n_components);
     setup_limiter();
   }
 
@@ -294,19 +407,12 @@ namespace regolith::dg
                           std::function<void(unsigned int, unsigned int)>(),
                           [&](const unsigned int begin,
                               const unsigned int end) {
-                            double       *w  = solution.begin();
-                            double       *kr = next.begin();
-                            const double *kc = kr;
-                            if (update_next)
-                              for (unsigned int i = begin; i < end; ++i)
-                                {
-                                  const double w_i = w[i], k_i = kc[i];
-                                  w[i]  = w_i + b_dt * k_i;
-                                  kr[i] = w_i + a_dt * k_i;
-                                }
-                            else
-                              for (unsigned int i = begin; i < end; ++i)
-                                w[i] += b_dt * kc[i];
+                            low_storage_update(end - begin,
+                                               a_dt,
+                                               b_dt,
+                                               update_next,
+                                               solution.begin() + begin,
+                                               next.begin() + begin);
                           });
   }
 
@@ -324,13 +430,107 @@ namespace regolith::dg
       {
         phi.reinit(cell);
         phi.gather_evaluate(src, dealii::EvaluationFlags::values);
-        const unsigned int n_q = phi.n_q_points;
-        for (unsigned int q = 0; q < n_q; ++q)
-          values_m[q] = phi.get_value(q);
-        evaluate_closure(n_q, values_m.data(), p_m.data(), c_m.data());
-        for (unsigned int q = 0; q < n_q; ++q)
-          phi.submit_gradient(physics::euler_flux<dim>(values_m[q], p_m[q]), q);
+        submit_cell_flux(phi);
         phi.integrate_scatter(dealii::EvaluationFlags::gradients, dst);
+      }
+  }
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::submit_cell_flux(CellEvaluation &phi) const
+  {
+    // One division per point: u = m / rho, e = rho E / rho - |u|^2 / 2.
+    const unsigned int n_q = phi.n_q_points;
+    for (unsigned int q = 0; q < n_q; ++q)
+      {
+        const StateTensor w               = phi.get_value(q);
+        const Number      inverse_density = Number(1.) / w[State::density];
+        Number            u2              = Number();
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            velocities[q][d] = w[State::first_momentum + d] * inverse_density;
+            u2 += velocities[q][d] * velocities[q][d];
+          }
+        values_m[q] = w;
+        rho[q]      = w[State::density];
+        e[q]        = w[State::energy] * inverse_density - Number(0.5) * u2;
+      }
+    settings.eos->pressure(n_q, rho.data(), e.data(), p_m.data());
+    for (unsigned int q = 0; q < n_q; ++q)
+      phi.submit_gradient(physics::euler_flux<dim>(values_m[q],
+                                                   velocities[q],
+                                                   p_m[q]),
+                          q);
+  }
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::compute_interior_fluxes(
+    const FaceEvaluation &phi_m,
+    const FaceEvaluation &phi_p) const
+  {
+    const unsigned int n_q = phi_m.n_q_points;
+    for (unsigned int q = 0; q < n_q; ++q)
+      {
+        values_m[q] = phi_m.get_value(q);
+        values_p[q] = phi_p.get_value(q);
+      }
+    evaluate_closure(n_q, values_m.data(), p_m.data(), c_m.data());
+    evaluate_closure(n_q, values_p.data(), p_p.data(), c_p.data());
+    for (unsigned int q = 0; q < n_q; ++q)
+      fluxes[q] = physics::numerical_flux<dim>(settings.flux,
+                                               values_m[q],
+                                               values_p[q],
+                                               p_m[q],
+                                               p_p[q],
+                                               c_m[q],
+                                               c_p[q],
+                                               phi_m.get_normal_vector(q));
+  }
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::compute_boundary_fluxes(
+    const FaceEvaluation            &phi,
+    const dealii::types::boundary_id id) const
+  {
+    const auto         type = settings.boundaries.type(id);
+    const unsigned int n_q  = phi.n_q_points;
+    if (type == BoundaryType::inflow)
+      settings.boundaries.inflow_states.at(id)->set_time(evaluation_time);
+
+    for (unsigned int q = 0; q < n_q; ++q)
+      {
+        values_m[q] = phi.get_value(q);
+        values_p[q] = boundary_state(type,
+                                     id,
+                                     values_m[q],
+                                     phi.get_normal_vector(q),
+                                     phi.quadrature_point(q));
+      }
+    evaluate_closure(n_q, values_m.data(), p_m.data(), c_m.data());
+    evaluate_closure(n_q, values_p.data(), p_p.data(), c_p.data());
+    for (unsigned int q = 0; q < n_q; ++q)
+      {
+        if (type == BoundaryType::outflow)
+          fluxes[q] = physics::euler_normal_flux<dim>(values_m[q],
+                                                      p_m[q],
+                                                      phi.get_normal_vector(q));
+        else
+          fluxes[q] = physics::numerical_flux<dim>(settings.flux,
+                                                   values_m[q],
+                                                   values_p[q],
+                                                   p_m[q],
+                                                   p_p[q],
+                                                   c_m[q],
+                                                   c_p[q],
+                                                   phi.get_normal_vector(q));
       }
   }
 
@@ -351,27 +551,11 @@ namespace regolith::dg
         phi_p.reinit(face);
         phi_m.gather_evaluate(src, dealii::EvaluationFlags::values);
         phi_p.gather_evaluate(src, dealii::EvaluationFlags::values);
-        const unsigned int n_q = phi_m.n_q_points;
-        for (unsigned int q = 0; q < n_q; ++q)
+        compute_interior_fluxes(phi_m, phi_p);
+        for (unsigned int q = 0; q < phi_m.n_q_points; ++q)
           {
-            values_m[q] = phi_m.get_value(q);
-            values_p[q] = phi_p.get_value(q);
-          }
-        evaluate_closure(n_q, values_m.data(), p_m.data(), c_m.data());
-        evaluate_closure(n_q, values_p.data(), p_p.data(), c_p.data());
-        for (unsigned int q = 0; q < n_q; ++q)
-          {
-            const StateTensor flux =
-              physics::numerical_flux<dim>(settings.flux,
-                                           values_m[q],
-                                           values_p[q],
-                                           p_m[q],
-                                           p_p[q],
-                                           c_m[q],
-                                           c_p[q],
-                                           phi_m.get_normal_vector(q));
-            phi_m.submit_value(-flux, q);
-            phi_p.submit_value(flux, q);
+            phi_m.submit_value(-fluxes[q], q);
+            phi_p.submit_value(fluxes[q], q);
           }
         phi_m.integrate_scatter(dealii::EvaluationFlags::values, dst);
         phi_p.integrate_scatter(dealii::EvaluationFlags::values, dst);
@@ -403,15 +587,14 @@ namespace regolith::dg
       {
         const dealii::Function<dim> &function =
           *settings.boundaries.inflow_states.at(id);
-        dealii::Vector<double> value(n_components);
         for (unsigned int v = 0; v < Number::size(); ++v)
           {
             dealii::Point<dim> x;
             for (unsigned int d = 0; d < dim; ++d)
               x[d] = point[d][v];
-            function.vector_value(x, value);
+            function.vector_value(x, boundary_value);
             for (unsigned int c = 0; c < n_components; ++c)
-              w_p[c][v] = value[c];
+              w_p[c][v] = boundary_value[c];
           }
       }
     // outflow: w_p = w_m, the flux is the interior physical flux.
@@ -433,41 +616,9 @@ namespace regolith::dg
       {
         phi.reinit(face);
         phi.gather_evaluate(src, dealii::EvaluationFlags::values);
-        const auto         id   = matrix_free.get_boundary_id(face);
-        const auto         type = settings.boundaries.type(id);
-        const unsigned int n_q  = phi.n_q_points;
-        if (type == BoundaryType::inflow)
-          settings.boundaries.inflow_states.at(id)->set_time(evaluation_time);
-
-        for (unsigned int q = 0; q < n_q; ++q)
-          {
-            values_m[q] = phi.get_value(q);
-            values_p[q] = boundary_state(type,
-                                         id,
-                                         values_m[q],
-                                         phi.get_normal_vector(q),
-                                         phi.quadrature_point(q));
-          }
-        evaluate_closure(n_q, values_m.data(), p_m.data(), c_m.data());
-        evaluate_closure(n_q, values_p.data(), p_p.data(), c_p.data());
-        for (unsigned int q = 0; q < n_q; ++q)
-          {
-            StateTensor flux;
-            if (type == BoundaryType::outflow)
-              flux = physics::euler_normal_flux<dim>(values_m[q],
-                                                     p_m[q],
-                                                     phi.get_normal_vector(q));
-            else
-              flux = physics::numerical_flux<dim>(settings.flux,
-                                                  values_m[q],
-                                                  values_p[q],
-                                                  p_m[q],
-                                                  p_p[q],
-                                                  c_m[q],
-                                                  c_p[q],
-                                                  phi.get_normal_vector(q));
-            phi.submit_value(-flux, q);
-          }
+        compute_boundary_fluxes(phi, matrix_free.get_boundary_id(face));
+        for (unsigned int q = 0; q < phi.n_q_points; ++q)
+          phi.submit_value(-fluxes[q], q);
         phi.integrate_scatter(dealii::EvaluationFlags::values, dst);
       }
   }
@@ -492,6 +643,116 @@ namespace regolith::dg
         phi.read_dof_values(src);
         inverse.apply(phi.begin_dof_values(), phi.begin_dof_values());
         phi.set_dof_values(dst);
+      }
+  }
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::apply_cell_centric_stage(const double      time,
+                                               const double      a_dt,
+                                               const double      b_dt,
+                                               const bool        first_stage,
+                                               const bool        last_stage,
+                                               const VectorType &input,
+                                               VectorType       &next,
+                                               VectorType       &solution) const
+  {
+    Assert(cell_centric, dealii::ExcInternalError());
+    Assert(&input != &next && &input != &solution, dealii::ExcInternalError());
+    evaluation_time = time;
+    matrix_free.template loop_cell_centric<VectorType, VectorType>(
+      [&](const MatrixFreeType &,
+          VectorType       &dst,
+          const VectorType &src,
+          const CellRange  &cells) {
+        local_apply_cell_centric_stage(
+          dst, src, solution, a_dt, b_dt, first_stage, last_stage, cells);
+      },
+      next,
+      input,
+      false,
+      MatrixFreeType::DataAccessOnFaces::values);
+  }
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::local_apply_cell_centric_stage(
+    VectorType       &next,
+    const VectorType &src,
+    VectorType       &solution,
+    const double      a_dt,
+    const double      b_dt,
+    const bool        first_stage,
+    const bool        last_stage,
+    const CellRange  &cell_range) const
+  {
+    CellEvaluation phi(matrix_free);
+    FaceEvaluation phi_m(matrix_free, true);
+    FaceEvaluation phi_p(matrix_free, false);
+    MassEvaluation phi_w(matrix_free, 0, 1);
+    dealii::MatrixFreeOperators::
+      CellwiseInverseMassMatrix<dim, k, n_components, double, Number>
+                           inverse(phi_w);
+    constexpr unsigned int n_dofs = CellEvaluation::static_dofs_per_cell;
+    Number *const          rate   = cell_rate.data();
+    const Number           a(a_dt), b(b_dt);
+
+    for (unsigned int cell = cell_range.first; cell < cell_range.second; ++cell)
+      {
+        // R: the faces of the cell (numerical flux out of it), then the
+        // cell integral summed into them. phi keeps the cell's DoF values.
+        phi.reinit(cell);
+        phi.gather_evaluate(src, dealii::EvaluationFlags::values);
+        for (unsigned int f = 0; f < 2 * dim; ++f)
+          {
+            const dealii::types::boundary_id id =
+              matrix_free.get_faces_by_cells_boundary_id(cell, f)[0];
+            phi_m.reinit(cell, f);
+            phi_m.gather_evaluate(src, dealii::EvaluationFlags::values);
+            if (id == dealii::numbers::internal_face_boundary_id)
+              {
+                phi_p.reinit(cell, f);
+                phi_p.gather_evaluate(src, dealii::EvaluationFlags::values);
+                compute_interior_fluxes(phi_m, phi_p);
+              }
+            else
+              compute_boundary_fluxes(phi_m, id);
+            for (unsigned int q = 0; q < phi_m.n_q_points; ++q)
+              phi_m.submit_value(-fluxes[q], q);
+            phi_m.integrate(dealii::EvaluationFlags::values);
+            const Number *face_rate = phi_m.begin_dof_values();
+            if (f == 0)
+              for (unsigned int i = 0; i < n_dofs; ++i)
+                rate[i] = face_rate[i];
+            else
+              for (unsigned int i = 0; i < n_dofs; ++i)
+                rate[i] += face_rate[i];
+          }
+        submit_cell_flux(phi);
+        phi.integrate(dealii::EvaluationFlags::gradients, rate, true);
+
+        // k = M^{-1} R, then the two-register update of the cell's DoFs.
+        phi_w.reinit(cell);
+        inverse.apply(rate, rate);
+        if (!first_stage)
+          phi_w.read_dof_values(solution);
+        const Number *w = first_stage ? phi.begin_dof_values() :
+                                        phi_w.begin_dof_values();
+        Number *const w_new  = phi_w.begin_dof_values();
+        Number *const r_next = phi.begin_dof_values();
+        for (unsigned int i = 0; i < n_dofs; ++i)
+          {
+            const Number w_i = w[i], k_i = rate[i];
+            w_new[i]         = w_i + b * k_i;
+            r_next[i]        = w_i + a * k_i;
+          }
+        phi_w.set_dof_values(solution);
+        if (!last_stage)
+          phi.set_dof_values(next);
       }
   }
 

@@ -62,6 +62,7 @@ namespace regolith::drivers
 
     unsigned int           degree;
     physics::NumericalFlux flux;
+    bool                   cell_centric_stages = false;
     dg::LimiterSettings    limiter;
     dg::TimeSteppingScheme scheme;
     RunSettings            run_settings;

@@ -43,6 +43,14 @@ namespace regolith::eos
                              VectorizedNumber       *p,
                              VectorizedNumber       *c) const = 0;
 
+    /// Pressure p (Pa) alone, for the cell integrals of the DG operator,
+    /// which need no wave speed.
+    virtual void
+    pressure(unsigned int            n,
+             const VectorizedNumber *rho,
+             const VectorizedNumber *e,
+             VectorizedNumber       *p) const = 0;
+
     /// Specific internal energy e (J/kg) from rho and p: the inverse of p(rho,
     /// e).
     virtual void
@@ -171,6 +179,21 @@ namespace regolith::eos
     {
       for (unsigned int i = 0; i < n; ++i)
         Model::evaluate(rho[i], e[i], p[i], c[i]);
+    }
+
+    void
+    pressure(const unsigned int      n,
+             const VectorizedNumber *rho,
+             const VectorizedNumber *e,
+             VectorizedNumber       *p) const override
+    {
+      // The sound speed is dead code here and compiled away (vectorized
+      // sqrt and division have no side effects).
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          VectorizedNumber c;
+          Model::evaluate(rho[i], e[i], p[i], c);
+        }
     }
 
     void

@@ -37,9 +37,10 @@ namespace regolith::eos
       using std::abs;
       using std::sqrt;
       p = (gamma - 1.) * rho * e;
-      // abs() keeps the sound speed defined for slightly negative p, which
+      // c^2 = gamma p / rho = gamma (gamma - 1) e, without a division.
+      // abs() keeps the sound speed defined for slightly negative e, which
       // the unphysical-state guard reports; it never enters valid states.
-      c = sqrt(gamma * abs(p) / rho);
+      c = sqrt((gamma * (gamma - 1.)) * abs(e));
     }
 
     template <typename Number>

@@ -64,10 +64,10 @@ namespace regolith::physics
    */
   template <int dim, int n_comp, typename Number>
   inline dealii::Tensor<1, n_comp, dealii::Tensor<1, dim, Number>>
-  euler_flux(const dealii::Tensor<1, n_comp, Number> &w, const Number &p)
+  euler_flux(const dealii::Tensor<1, n_comp, Number> &w,
+             const dealii::Tensor<1, dim, Number>    &u,
+             const Number                            &p)
   {
-    const dealii::Tensor<1, dim, Number> u = velocity<dim>(w);
-
     dealii::Tensor<1, n_comp, dealii::Tensor<1, dim, Number>> flux;
     for (unsigned int d = 0; d < dim; ++d)
       {
@@ -80,6 +80,15 @@ namespace regolith::physics
           flux[k][d] = w[k] * u[d];
       }
     return flux;
+  }
+
+
+  /// The same with the velocity computed from @p w.
+  template <int dim, int n_comp, typename Number>
+  inline dealii::Tensor<1, n_comp, dealii::Tensor<1, dim, Number>>
+  euler_flux(const dealii::Tensor<1, n_comp, Number> &w, const Number &p)
+  {
+    return euler_flux<dim>(w, velocity<dim>(w), p);
   }
 
 
