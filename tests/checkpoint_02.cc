@@ -183,7 +183,21 @@ main(int argc, char **argv)
     "subsection Initial conditions\n  subsection Riemann problem\n    set "
     "Left state = 1, -2, 0.4\n    set Right state = 1, 2, 0.4\n  end\nend\n"
     "subsection Time stepping\n  set End time = 0.15\nend\n";
-  const auto [unstable, why] = run(with("unstable", 1000, toro_123));
+  const auto [unstable, why_full] = run(with("unstable", 1000, toro_123));
+  // The state is symmetric about x = 0.5: which of the two mirror points is
+  // reported first depends on round-off (cell batch order, SIMD width), so
+  // the values and the position are checked, not printed.
+  std::string why        = why_full;
+  const auto  state_from = why.find(": density = ");
+  const auto  state_to   = why.find(". The last good state");
+  const bool  has_state  = state_from != std::string::npos &&
+                         state_to != std::string::npos &&
+                         why.find("specific internal energy = -") < state_to &&
+                         why.find(" at x = (0.") < state_to;
+  if (has_state)
+    why.replace(state_from,
+                state_to - state_from,
+                ": <density, negative energy, position>");
   std::cout << "Toro 123 without limiter: exit status " << unstable << "\n"
             << why << "kept:" << checkpoints("unstable") << std::endl;
   const auto [resumed, text] =

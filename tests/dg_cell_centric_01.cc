@@ -10,9 +10,9 @@
 // filled, HLLC and local Lax-Friedrichs fluxes, with and without the
 // limiters, 12 steps of each low-storage scheme from the same state: the
 // largest difference of the two solutions, relative to the largest value,
-// must be round-off (< 1e-12). A mesh with hanging faces must fall back to
-// the face-centric loop, and the face-centric loop (SSP RK3) must be
-// unchanged on the matrix-free set-up of the cell-centric stages. Run on 1
+// must be round-off (< 1e-12). 1D meshes and a mesh with hanging faces must
+// fall back to the face-centric loop, and the face-centric loop (SSP RK3) must
+// be unchanged on the matrix-free set-up of the cell-centric stages. Run on 1
 // and 2 ranks (ghost faces between ranks).
 #include <deal.II/base/mpi.h>
 
@@ -77,13 +77,13 @@ namespace
     const auto flux = physics::parse_numerical_flux(prm.get("Numerical flux"));
     prm.leave_subsection();
     prm.enter_subsection("Time stepping");
-    const auto scheme = dg::parse_time_stepping_scheme(prm.get("Scheme"));
+    const auto   scheme  = dg::parse_time_stepping_scheme(prm.get("Scheme"));
     const double courant = prm.get_double("Courant number");
     prm.leave_subsection();
 
-    const auto tria = geometry.create_triangulation(comm, problem.periodic);
-    MappingQ1<dim>  mapping;
-    FESystem<dim>   fe(FE_DGQ<dim>(degree), dim + 2);
+    const auto     tria = geometry.create_triangulation(comm, problem.periodic);
+    MappingQ1<dim> mapping;
+    FESystem<dim>  fe(FE_DGQ<dim>(degree), dim + 2);
     DoFHandler<dim> dof_handler(*tria);
     dof_handler.distribute_dofs(fe);
 
@@ -105,9 +105,7 @@ namespace
         dg::TimeIntegrator<dim> integrator(scheme);
         op->initialize_vector(solution[variant]);
         integrator.reinit(solution[variant]);
-        problem::ConservedStateFunction<dim> initial(problem.solution,
-                                                     eos,
-                                                     0.);
+        problem::ConservedStateFunction<dim> initial(problem.solution, eos, 0.);
         op->project(initial, solution[variant]);
         op->limit(solution[variant]);
         if (variant == 0)
@@ -179,9 +177,7 @@ subsection Time stepping
   set Courant number = 0.3
 end
 )"},
-    {"2D vortex, k=3, inflow/outflow/wall",
-     2,
-     std::string(vortex_2d) + R"(
+    {"2D vortex, k=3, inflow/outflow/wall", 2, std::string(vortex_2d) + R"(
 subsection Boundary conditions
   set Types = 0: exact solution, 1: outflow, 2: reflective wall, 3: exact solution
 end
@@ -190,9 +186,7 @@ subsection Discretization
   set Numerical flux = local Lax-Friedrichs
 end
 )"},
-    {"2D vortex, k=4, periodic x, walls y",
-     2,
-     std::string(vortex_2d) + R"(
+    {"2D vortex, k=4, periodic x, walls y", 2, std::string(vortex_2d) + R"(
 subsection Boundary conditions
   set Types = 0: periodic, 1: periodic, 2: reflective wall, 3: reflective wall
 end
@@ -203,9 +197,7 @@ subsection Time stepping
   set Scheme = low storage RK33
 end
 )"},
-    {"2D vortex, k=2, SSP RK3 (face loop)",
-     2,
-     std::string(vortex_2d) + R"(
+    {"2D vortex, k=2, SSP RK3 (face loop)", 2, std::string(vortex_2d) + R"(
 subsection Boundary conditions
   set Types = 0: periodic, 1: periodic, 2: periodic, 3: periodic
 end
@@ -237,9 +229,7 @@ subsection Time stepping
   set Courant number = 0.3
 end
 )"},
-    {"2D vortex, k=2, hanging faces",
-     2,
-     std::string(vortex_2d) + R"(
+    {"2D vortex, k=2, hanging faces", 2, std::string(vortex_2d) + R"(
 subsection Geometry
   set Local refinements = 1
   set Local refinement box = 3, 3; 7, 7

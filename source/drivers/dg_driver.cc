@@ -48,7 +48,8 @@ namespace regolith::drivers
       "Cell-centric stages",
       "false",
       Patterns::Bool(),
-      "true: with the low-storage schemes on meshes without hanging faces, "
+      "true: with the low-storage schemes on 2D/3D meshes without hanging "
+      "faces, "
       "compute each Runge-Kutta stage in one pass over the cells (each "
       "interior face integrated from both sides; inverse mass matrix and "
       "vector updates per cell): half the memory traffic, more arithmetic "
@@ -213,10 +214,10 @@ namespace regolith::drivers
                                       degree,
                                       comm,
                                       write_files);
-    const auto tria =
+    const auto            tria =
       checkpoints.resuming() ?
-        checkpoints.create_triangulation(adaptation.enabled()) :
-        box.create_triangulation(comm, problem.periodic, adaptation.enabled());
+                   checkpoints.create_triangulation(adaptation.enabled()) :
+                   box.create_triangulation(comm, problem.periodic, adaptation.enabled());
 
     MappingQ1<dim>  mapping;
     FESystem<dim>   fe(FE_DGQ<dim>(degree), dim + 2);
@@ -224,12 +225,12 @@ namespace regolith::drivers
     dof_handler.distribute_dofs(fe);
 
     dg::OperatorSettings<dim> settings;
-    settings.eos        = eos;
-    settings.flux       = flux;
-    settings.boundaries = problem.boundaries;
-    settings.limiter    = limiter;
+    settings.eos                 = eos;
+    settings.flux                = flux;
+    settings.boundaries          = problem.boundaries;
+    settings.limiter             = limiter;
     settings.cell_centric_stages = cell_centric_stages;
-    const auto op       = dg::create_dg_operator<dim>(degree, settings);
+    const auto op = dg::create_dg_operator<dim>(degree, settings);
     op->reinit(mapping, dof_handler);
 
     dg::TimeIntegrator<dim> integrator(scheme);
@@ -379,7 +380,7 @@ namespace regolith::drivers
         log.message("Resumed from " + checkpoints.resumed_from() + " at step " +
                     std::to_string(step) + ", t = " + std::to_string(time));
       }
-    io::RunState<dim>  last_good_state;
+    io::RunState<dim> last_good_state;
 
     Timer stepping_timer;
     stepping_timer.stop();

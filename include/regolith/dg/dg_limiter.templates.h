@@ -170,8 +170,7 @@ namespace regolith::dg
               const double energy =
                 total > 0. ?
                   std::max(top / total,
-                           k >= 2 && below_top > 0. ? second / below_top :
-                                                      0.) :
+                           k >= 2 && below_top > 0. ? second / below_top : 0.) :
                   0.;
               double alpha =
                 1. /

@@ -53,7 +53,7 @@ namespace regolith::dg
     BoundaryDescriptor<dim> boundaries;
     LimiterSettings         limiter;
     /// Use cell-centric stages (apply_cell_centric_stage()) where the mesh
-    /// allows them: no hanging faces.
+    /// allows them: 2D and 3D meshes without hanging faces.
     bool cell_centric_stages = false;
   };
 

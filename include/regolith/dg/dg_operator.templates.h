@@ -51,8 +51,8 @@ namespace regolith::dg
         for (; i < n; ++i)
           {
             const double w_i = w[i], k_i = next[i];
-            w[i]             = w_i + b * k_i;
-            next[i]          = w_i + a * k_i;
+            w[i]    = w_i + b * k_i;
+            next[i] = w_i + a * k_i;
           }
       }
     else
@@ -213,17 +213,31 @@ namespace regolith::dg
 
     /**
      * The numerical flux, with the normal of @p phi_m, at the points of an
-     * interior face whose two sides hold their values; into fluxes.
+     * interior face whose two sides hold their values: submit(q, flux) per
+     * point. The states are read from the evaluators, not copied (3D
+     * states are 320 bytes per point).
      */
+    template <typename Submit>
     void
-    compute_interior_fluxes(const FaceEvaluation &phi_m,
-                            const FaceEvaluation &phi_p) const;
+    interior_face_fluxes(const FaceEvaluation &phi_m,
+                         const FaceEvaluation &phi_p,
+                         const Submit         &submit) const;
 
     /// The flux out of the domain at the points of a boundary face (values
-    /// of the interior side in @p phi) with boundary id @p id; into fluxes.
+    /// of the interior side in @p phi) with boundary id @p id:
+    /// submit(q, flux) per point.
+    template <typename Submit>
     void
-    compute_boundary_fluxes(const FaceEvaluation            &phi,
-                            const dealii::types::boundary_id id) const;
+    boundary_face_fluxes(const FaceEvaluation            &phi,
+                         const dealii::types::boundary_id id,
+                         const Submit                    &submit) const;
+
+    /// rho and e at the points of @p phi into @p density and @p energy.
+    template <typename Evaluation>
+    void
+    density_and_energy(const Evaluation &phi,
+                       Number           *density,
+                       Number           *energy) const;
 
     /**
      * Fills density, internal energy, pressure and sound speed at the @p n
@@ -250,11 +264,12 @@ namespace regolith::dg
 
     // Scratch space per batch, sized once in reinit(): no allocation in the
     // loops. The loops run without threads (MPI parallelism only).
-    mutable dealii::AlignedVector<StateTensor> values_m, values_p, fluxes;
+    mutable dealii::AlignedVector<StateTensor> values_m, values_p;
     mutable dealii::AlignedVector<Number>      rho, e, p_m, p_p, c_m, c_p;
+    mutable dealii::AlignedVector<Number>      rho_p, e_p;
     mutable dealii::AlignedVector<Number>      cell_rate;
     mutable dealii::AlignedVector<dealii::Tensor<1, dim, Number>> velocities;
-    mutable dealii::Vector<double>             boundary_value;
+    mutable dealii::Vector<double> boundary_value;
 
     // Limiter data (dg_limiter.templates.h): the inverse Vandermonde matrix
     // of the Legendre modes at the nodes, each mode's degree, scratch.
@@ -293,12 +308,15 @@ namespace regolith::dg
       data.mapping_update_flags_inner_faces;
     // Cell-centric stages need the faces seen from each cell and cell
     // batches whose lanes share their boundary ids; FEFaceEvaluation's
-    // per-cell faces know no hanging faces in deal.II 9.4.
-    cell_centric = settings.cell_centric_stages &&
+    // per-cell faces know no hanging faces in deal.II 9.4, and its
+    // MatrixFreeTools::categorize_by_boundary_ids() crashes on 1D meshes
+    // (two faces per cell: nothing to gain there anyway).
+    cell_centric = settings.cell_centric_stages && dim > 1 &&
                    !dof_handler.get_triangulation().has_hanging_nodes();
     if (cell_centric)
       MatrixFreeTools::categorize_by_boundary_ids(
-        dof_handler.get_triangulation(), data);
+        dof_handler.get_triangulation(),
+        data);
 
     // The vector forms of reinit(): one DoFHandler, two quadratures.
     AffineConstraints<double> no_constraints;
@@ -311,9 +329,9 @@ namespace regolith::dg
     matrix_free.reinit(mapping, dof_handlers, constraints, quadratures, data);
 
     const unsigned int n_q_max = Utilities::pow(n_q_1d, dim);
-    for (auto *v : {&values_m, &values_p, &fluxes})
+    for (auto *v : {&values_m, &values_p})
       v->resize(n_q_max);
-    for (auto *v : {&rho, &e, &p_m, &p_p, &c_m, &c_p})
+    for (auto *v : {&rho, &e, &p_m, &p_p, &c_m, &c_p, &rho_p, &e_p})
       v->resize(n_q_max);
     cell_rate.resize(CellEvaluation::static_dofs_per_cell);
     velocities.resize(n_q_max);
@@ -360,13 +378,16 @@ namespace regolith::dg
                             VectorType       &dst) const
   {
     evaluation_time = time;
+    // The cell integrals overwrite dst (local_apply_cell()); the faces
+    // add into the owned part and into zeroed ghosts.
+    dst.zero_out_ghost_values();
     matrix_free.loop(&DGOperator::local_apply_cell,
                      &DGOperator::local_apply_face,
                      &DGOperator::local_apply_boundary_face,
                      this,
                      dst,
                      src,
-                     true,
+                     false,
                      MatrixFreeType::DataAccessOnFaces::values,
                      MatrixFreeType::DataAccessOnFaces::values);
     matrix_free.cell_loop(&DGOperator::local_apply_inverse_mass,
@@ -389,13 +410,14 @@ namespace regolith::dg
                                               VectorType       &next) const
   {
     evaluation_time = time;
+    rate.zero_out_ghost_values();
     matrix_free.loop(&DGOperator::local_apply_cell,
                      &DGOperator::local_apply_face,
                      &DGOperator::local_apply_boundary_face,
                      this,
                      rate,
                      input,
-                     true,
+                     false,
                      MatrixFreeType::DataAccessOnFaces::values,
                      MatrixFreeType::DataAccessOnFaces::values);
     // next <- M^{-1} rate per batch of cells; right after each batch, the
@@ -431,7 +453,12 @@ namespace regolith::dg
         phi.reinit(cell);
         phi.gather_evaluate(src, dealii::EvaluationFlags::values);
         submit_cell_flux(phi);
-        phi.integrate_scatter(dealii::EvaluationFlags::gradients, dst);
+        // Set, not add: MatrixFree::loop (deal.II 9.4, TaskInfo::loop)
+        // processes the cells of each range before the faces of that range,
+        // and faces never touch cells of later ranges (its in-cache zeroing
+        // of dst relies on the same order). So dst needs no zeroing pass.
+        phi.integrate(dealii::EvaluationFlags::gradients);
+        phi.set_dof_values(dst);
       }
   }
 
@@ -453,13 +480,12 @@ namespace regolith::dg
             velocities[q][d] = w[State::first_momentum + d] * inverse_density;
             u2 += velocities[q][d] * velocities[q][d];
           }
-        values_m[q] = w;
-        rho[q]      = w[State::density];
-        e[q]        = w[State::energy] * inverse_density - Number(0.5) * u2;
+        rho[q] = w[State::density];
+        e[q]   = w[State::energy] * inverse_density - Number(0.5) * u2;
       }
     settings.eos->pressure(n_q, rho.data(), e.data(), p_m.data());
     for (unsigned int q = 0; q < n_q; ++q)
-      phi.submit_gradient(physics::euler_flux<dim>(values_m[q],
+      phi.submit_gradient(physics::euler_flux<dim>(phi.get_value(q),
                                                    velocities[q],
                                                    p_m[q]),
                           q);
@@ -468,37 +494,62 @@ namespace regolith::dg
 
 
   template <int dim, int k>
+  template <typename Evaluation>
   void
-  DGOperator<dim, k>::compute_interior_fluxes(
-    const FaceEvaluation &phi_m,
-    const FaceEvaluation &phi_p) const
+  DGOperator<dim, k>::density_and_energy(const Evaluation &phi,
+                                         Number           *density,
+                                         Number           *energy) const
   {
-    const unsigned int n_q = phi_m.n_q_points;
-    for (unsigned int q = 0; q < n_q; ++q)
+    for (unsigned int q = 0; q < phi.n_q_points; ++q)
       {
-        values_m[q] = phi_m.get_value(q);
-        values_p[q] = phi_p.get_value(q);
+        const StateTensor w = phi.get_value(q);
+        density[q]          = w[State::density];
+        energy[q]           = physics::specific_internal_energy<dim>(w);
       }
-    evaluate_closure(n_q, values_m.data(), p_m.data(), c_m.data());
-    evaluate_closure(n_q, values_p.data(), p_p.data(), c_p.data());
-    for (unsigned int q = 0; q < n_q; ++q)
-      fluxes[q] = physics::numerical_flux<dim>(settings.flux,
-                                               values_m[q],
-                                               values_p[q],
-                                               p_m[q],
-                                               p_p[q],
-                                               c_m[q],
-                                               c_p[q],
-                                               phi_m.get_normal_vector(q));
   }
 
 
 
   template <int dim, int k>
+  template <typename Submit>
   void
-  DGOperator<dim, k>::compute_boundary_fluxes(
-    const FaceEvaluation            &phi,
-    const dealii::types::boundary_id id) const
+  DGOperator<dim, k>::interior_face_fluxes(const FaceEvaluation &phi_m,
+                                           const FaceEvaluation &phi_p,
+                                           const Submit         &submit) const
+  {
+    const unsigned int n_q = phi_m.n_q_points;
+    density_and_energy(phi_m, rho.data(), e.data());
+    density_and_energy(phi_p, rho_p.data(), e_p.data());
+    settings.eos->pressure_and_sound_speed(n_q,
+                                           rho.data(),
+                                           e.data(),
+                                           p_m.data(),
+                                           c_m.data());
+    settings.eos->pressure_and_sound_speed(n_q,
+                                           rho_p.data(),
+                                           e_p.data(),
+                                           p_p.data(),
+                                           c_p.data());
+    for (unsigned int q = 0; q < n_q; ++q)
+      submit(q,
+             physics::numerical_flux<dim>(settings.flux,
+                                          phi_m.get_value(q),
+                                          phi_p.get_value(q),
+                                          p_m[q],
+                                          p_p[q],
+                                          c_m[q],
+                                          c_p[q],
+                                          phi_m.get_normal_vector(q)));
+  }
+
+
+
+  template <int dim, int k>
+  template <typename Submit>
+  void
+  DGOperator<dim, k>::boundary_face_fluxes(const FaceEvaluation            &phi,
+                                           const dealii::types::boundary_id id,
+                                           const Submit &submit) const
   {
     const auto         type = settings.boundaries.type(id);
     const unsigned int n_q  = phi.n_q_points;
@@ -506,31 +557,35 @@ namespace regolith::dg
       settings.boundaries.inflow_states.at(id)->set_time(evaluation_time);
 
     for (unsigned int q = 0; q < n_q; ++q)
-      {
-        values_m[q] = phi.get_value(q);
-        values_p[q] = boundary_state(type,
-                                     id,
-                                     values_m[q],
-                                     phi.get_normal_vector(q),
-                                     phi.quadrature_point(q));
-      }
-    evaluate_closure(n_q, values_m.data(), p_m.data(), c_m.data());
+      values_p[q] = boundary_state(type,
+                                   id,
+                                   phi.get_value(q),
+                                   phi.get_normal_vector(q),
+                                   phi.quadrature_point(q));
+    density_and_energy(phi, rho.data(), e.data());
+    settings.eos->pressure_and_sound_speed(n_q,
+                                           rho.data(),
+                                           e.data(),
+                                           p_m.data(),
+                                           c_m.data());
     evaluate_closure(n_q, values_p.data(), p_p.data(), c_p.data());
     for (unsigned int q = 0; q < n_q; ++q)
       {
         if (type == BoundaryType::outflow)
-          fluxes[q] = physics::euler_normal_flux<dim>(values_m[q],
-                                                      p_m[q],
-                                                      phi.get_normal_vector(q));
+          submit(q,
+                 physics::euler_normal_flux<dim>(phi.get_value(q),
+                                                 p_m[q],
+                                                 phi.get_normal_vector(q)));
         else
-          fluxes[q] = physics::numerical_flux<dim>(settings.flux,
-                                                   values_m[q],
-                                                   values_p[q],
-                                                   p_m[q],
-                                                   p_p[q],
-                                                   c_m[q],
-                                                   c_p[q],
-                                                   phi.get_normal_vector(q));
+          submit(q,
+                 physics::numerical_flux<dim>(settings.flux,
+                                              phi.get_value(q),
+                                              values_p[q],
+                                              p_m[q],
+                                              p_p[q],
+                                              c_m[q],
+                                              c_p[q],
+                                              phi.get_normal_vector(q)));
       }
   }
 
@@ -551,12 +606,12 @@ namespace regolith::dg
         phi_p.reinit(face);
         phi_m.gather_evaluate(src, dealii::EvaluationFlags::values);
         phi_p.gather_evaluate(src, dealii::EvaluationFlags::values);
-        compute_interior_fluxes(phi_m, phi_p);
-        for (unsigned int q = 0; q < phi_m.n_q_points; ++q)
-          {
-            phi_m.submit_value(-fluxes[q], q);
-            phi_p.submit_value(fluxes[q], q);
-          }
+        interior_face_fluxes(phi_m,
+                             phi_p,
+                             [&](const unsigned int q, const StateTensor &f) {
+                               phi_m.submit_value(-f, q);
+                               phi_p.submit_value(f, q);
+                             });
         phi_m.integrate_scatter(dealii::EvaluationFlags::values, dst);
         phi_p.integrate_scatter(dealii::EvaluationFlags::values, dst);
       }
@@ -616,9 +671,11 @@ namespace regolith::dg
       {
         phi.reinit(face);
         phi.gather_evaluate(src, dealii::EvaluationFlags::values);
-        compute_boundary_fluxes(phi, matrix_free.get_boundary_id(face));
-        for (unsigned int q = 0; q < phi.n_q_points; ++q)
-          phi.submit_value(-fluxes[q], q);
+        boundary_face_fluxes(phi,
+                             matrix_free.get_boundary_id(face),
+                             [&](const unsigned int q, const StateTensor &f) {
+                               phi.submit_value(-f, q);
+                             });
         phi.integrate_scatter(dealii::EvaluationFlags::values, dst);
       }
   }
@@ -667,8 +724,14 @@ namespace regolith::dg
           VectorType       &dst,
           const VectorType &src,
           const CellRange  &cells) {
-        local_apply_cell_centric_stage(
-          dst, src, solution, a_dt, b_dt, first_stage, last_stage, cells);
+        local_apply_cell_centric_stage(dst,
+                                       src,
+                                       solution,
+                                       a_dt,
+                                       b_dt,
+                                       first_stage,
+                                       last_stage,
+                                       cells);
       },
       next,
       input,
@@ -700,6 +763,9 @@ namespace regolith::dg
     constexpr unsigned int n_dofs = CellEvaluation::static_dofs_per_cell;
     Number *const          rate   = cell_rate.data();
     const Number           a(a_dt), b(b_dt);
+    const auto submit_m = [&](const unsigned int q, const StateTensor &f) {
+      phi_m.submit_value(-f, q);
+    };
 
     for (unsigned int cell = cell_range.first; cell < cell_range.second; ++cell)
       {
@@ -717,12 +783,10 @@ namespace regolith::dg
               {
                 phi_p.reinit(cell, f);
                 phi_p.gather_evaluate(src, dealii::EvaluationFlags::values);
-                compute_interior_fluxes(phi_m, phi_p);
+                interior_face_fluxes(phi_m, phi_p, submit_m);
               }
             else
-              compute_boundary_fluxes(phi_m, id);
-            for (unsigned int q = 0; q < phi_m.n_q_points; ++q)
-              phi_m.submit_value(-fluxes[q], q);
+              boundary_face_fluxes(phi_m, id, submit_m);
             phi_m.integrate(dealii::EvaluationFlags::values);
             const Number *face_rate = phi_m.begin_dof_values();
             if (f == 0)
@@ -740,15 +804,15 @@ namespace regolith::dg
         inverse.apply(rate, rate);
         if (!first_stage)
           phi_w.read_dof_values(solution);
-        const Number *w = first_stage ? phi.begin_dof_values() :
-                                        phi_w.begin_dof_values();
+        const Number *w =
+          first_stage ? phi.begin_dof_values() : phi_w.begin_dof_values();
         Number *const w_new  = phi_w.begin_dof_values();
         Number *const r_next = phi.begin_dof_values();
         for (unsigned int i = 0; i < n_dofs; ++i)
           {
             const Number w_i = w[i], k_i = rate[i];
-            w_new[i]         = w_i + b * k_i;
-            r_next[i]        = w_i + a * k_i;
+            w_new[i]  = w_i + b * k_i;
+            r_next[i] = w_i + a * k_i;
           }
         phi_w.set_dof_values(solution);
         if (!last_stage)

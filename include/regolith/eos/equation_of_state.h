@@ -233,6 +233,7 @@ namespace regolith::eos
     }
 
     using EquationOfState::internal_energy;
+    using EquationOfState::pressure;
     using EquationOfState::temperature;
   };
 } // namespace regolith::eos
