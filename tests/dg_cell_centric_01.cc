@@ -10,10 +10,11 @@
 // filled, HLLC and local Lax-Friedrichs fluxes, with and without the
 // limiters, 12 steps of each low-storage scheme from the same state: the
 // largest difference of the two solutions, relative to the largest value,
-// must be round-off (< 1e-12). 1D meshes and a mesh with hanging faces must
-// fall back to the face-centric loop, and the face-centric loop (SSP RK3) must
-// be unchanged on the matrix-free set-up of the cell-centric stages. Run on 1
-// and 2 ranks (ghost faces between ranks).
+// must be round-off (< 1e-12). 1D meshes, a mesh with hanging faces and
+// one-lane builds (REGOLITH_SIMD=off) must fall back to the face-centric loop,
+// and the face-centric loop (SSP RK3) must be unchanged on the matrix-free
+// set-up of the cell-centric stages. Run on 1 and 2 ranks (ghost faces between
+// ranks).
 #include <deal.II/base/mpi.h>
 
 #include <deal.II/dofs/dof_handler.h>
@@ -93,11 +94,12 @@ namespace
     for (unsigned int variant = 0; variant < 2; ++variant)
       {
         dg::OperatorSettings<dim> settings;
-        settings.eos                 = eos;
-        settings.flux                = flux;
-        settings.boundaries          = problem.boundaries;
-        settings.limiter             = limiter;
-        settings.cell_centric_stages = (variant == 0);
+        settings.eos        = eos;
+        settings.flux       = flux;
+        settings.boundaries = problem.boundaries;
+        settings.limiter    = limiter;
+        // As the driver does: one-lane builds keep the face-centric loop.
+        settings.cell_centric_stages = (variant == 0) && n_simd_lanes > 1;
         const auto op = dg::create_dg_operator<dim>(degree, settings);
         op->reinit(mapping, dof_handler);
         cell_centric[variant] = op->has_cell_centric_stages();
@@ -121,10 +123,17 @@ namespace
     const double scale = solution[1].linfty_norm();
     solution[0] -= solution[1];
     const double difference = solution[0].linfty_norm() / scale;
+    // The cell-centric stage must run exactly where the mesh and the build
+    // allow it (2D/3D, no hanging faces, more than one SIMD lane), and the
+    // face-centric variant never.
+    const bool mesh_allows = dim > 1 && !tria->has_hanging_nodes();
+    const bool as_expected =
+      cell_centric[0] == (mesh_allows && n_simd_lanes > 1) && !cell_centric[1];
     if (Utilities::MPI::this_mpi_process(comm) == 0)
       std::cout << std::left << std::setw(34) << c.name
-                << " cell-centric: " << (cell_centric[0] ? "yes" : "no ")
-                << " (off: " << (cell_centric[1] ? "yes" : "no") << ")"
+                << " mesh allows cell-centric: "
+                << (mesh_allows ? "yes" : "no ")
+                << " loop as expected: " << (as_expected ? "yes" : "NO")
                 << "  relative difference < 1e-12: "
                 << (difference < 1e-12 ? "yes" : "NO") << std::endl;
     if (difference >= 1e-12 && Utilities::MPI::this_mpi_process(comm) == 0)

@@ -225,11 +225,15 @@ namespace regolith::drivers
     dof_handler.distribute_dofs(fe);
 
     dg::OperatorSettings<dim> settings;
-    settings.eos                 = eos;
-    settings.flux                = flux;
-    settings.boundaries          = problem.boundaries;
-    settings.limiter             = limiter;
-    settings.cell_centric_stages = cell_centric_stages;
+    settings.eos        = eos;
+    settings.flux       = flux;
+    settings.boundaries = problem.boundaries;
+    settings.limiter    = limiter;
+    // One-lane builds (REGOLITH_SIMD=off on Debian's deal.II) gave wrong
+    // cell-centric stages in tests/dg_cell_centric_01 (cause not traced; the
+    // per-cell face access of deal.II 9.4 with one lane is suspected), so
+    // they keep the face-centric loop.
+    settings.cell_centric_stages = cell_centric_stages && n_simd_lanes > 1;
     const auto op = dg::create_dg_operator<dim>(degree, settings);
     op->reinit(mapping, dof_handler);
 
@@ -250,6 +254,9 @@ namespace regolith::drivers
                Utilities::MPI::n_mpi_processes(comm),
                n_simd_lanes,
                problem.describe_boundaries());
+    if (cell_centric_stages && n_simd_lanes == 1)
+      log.message("Cell-centric stages: not used in a one-lane build "
+                  "(REGOLITH_SIMD=off); the face-centric loop runs instead.");
 
     problem::ConservedStateFunction<dim> initial(problem.solution, eos, 0.);
     if (checkpoints.resuming())
