@@ -193,7 +193,12 @@ namespace regolith::dg
                              const VectorType &src,
                              const CellRange  &cell_range) const;
 
-    /// The cells of apply_cell_centric_stage().
+    /// dst = R(time, src), face-centric (MatrixFree::loop).
+    void
+    compute_rate(double time, const VectorType &src, VectorType &dst) const;
+
+    /// The cells of apply_cell_centric_stage()
+    /// (dg_cell_centric_stage.templates.h).
     void
     local_apply_cell_centric_stage(VectorType       &next,
                                    const VectorType &src,
@@ -373,9 +378,9 @@ namespace regolith::dg
 
   template <int dim, int k>
   void
-  DGOperator<dim, k>::apply(const double      time,
-                            const VectorType &src,
-                            VectorType       &dst) const
+  DGOperator<dim, k>::compute_rate(const double      time,
+                                   const VectorType &src,
+                                   VectorType       &dst) const
   {
     evaluation_time = time;
     // The cell integrals overwrite dst (local_apply_cell()); the faces
@@ -390,6 +395,17 @@ namespace regolith::dg
                      false,
                      MatrixFreeType::DataAccessOnFaces::values,
                      MatrixFreeType::DataAccessOnFaces::values);
+  }
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::apply(const double      time,
+                            const VectorType &src,
+                            VectorType       &dst) const
+  {
+    compute_rate(time, src, dst);
     matrix_free.cell_loop(&DGOperator::local_apply_inverse_mass,
                           this,
                           dst,
@@ -409,17 +425,7 @@ namespace regolith::dg
                                               VectorType       &solution,
                                               VectorType       &next) const
   {
-    evaluation_time = time;
-    rate.zero_out_ghost_values();
-    matrix_free.loop(&DGOperator::local_apply_cell,
-                     &DGOperator::local_apply_face,
-                     &DGOperator::local_apply_boundary_face,
-                     this,
-                     rate,
-                     input,
-                     false,
-                     MatrixFreeType::DataAccessOnFaces::values,
-                     MatrixFreeType::DataAccessOnFaces::values);
+    compute_rate(time, input, rate);
     // next <- M^{-1} rate per batch of cells; right after each batch, the
     // updates on its (contiguous, locally owned) DoF range.
     matrix_free.cell_loop(&DGOperator::local_apply_inverse_mass,
@@ -700,123 +706,6 @@ namespace regolith::dg
         phi.read_dof_values(src);
         inverse.apply(phi.begin_dof_values(), phi.begin_dof_values());
         phi.set_dof_values(dst);
-      }
-  }
-
-
-
-  template <int dim, int k>
-  void
-  DGOperator<dim, k>::apply_cell_centric_stage(const double      time,
-                                               const double      a_dt,
-                                               const double      b_dt,
-                                               const bool        first_stage,
-                                               const bool        last_stage,
-                                               const VectorType &input,
-                                               VectorType       &next,
-                                               VectorType       &solution) const
-  {
-    Assert(cell_centric, dealii::ExcInternalError());
-    Assert(&input != &next && &input != &solution, dealii::ExcInternalError());
-    evaluation_time = time;
-    matrix_free.template loop_cell_centric<VectorType, VectorType>(
-      [&](const MatrixFreeType &,
-          VectorType       &dst,
-          const VectorType &src,
-          const CellRange  &cells) {
-        local_apply_cell_centric_stage(dst,
-                                       src,
-                                       solution,
-                                       a_dt,
-                                       b_dt,
-                                       first_stage,
-                                       last_stage,
-                                       cells);
-      },
-      next,
-      input,
-      false,
-      MatrixFreeType::DataAccessOnFaces::values);
-  }
-
-
-
-  template <int dim, int k>
-  void
-  DGOperator<dim, k>::local_apply_cell_centric_stage(
-    VectorType       &next,
-    const VectorType &src,
-    VectorType       &solution,
-    const double      a_dt,
-    const double      b_dt,
-    const bool        first_stage,
-    const bool        last_stage,
-    const CellRange  &cell_range) const
-  {
-    CellEvaluation phi(matrix_free);
-    FaceEvaluation phi_m(matrix_free, true);
-    FaceEvaluation phi_p(matrix_free, false);
-    MassEvaluation phi_w(matrix_free, 0, 1);
-    dealii::MatrixFreeOperators::
-      CellwiseInverseMassMatrix<dim, k, n_components, double, Number>
-                           inverse(phi_w);
-    constexpr unsigned int n_dofs = CellEvaluation::static_dofs_per_cell;
-    Number *const          rate   = cell_rate.data();
-    const Number           a(a_dt), b(b_dt);
-    const auto submit_m = [&](const unsigned int q, const StateTensor &f) {
-      phi_m.submit_value(-f, q);
-    };
-
-    for (unsigned int cell = cell_range.first; cell < cell_range.second; ++cell)
-      {
-        // R: the faces of the cell (numerical flux out of it), then the
-        // cell integral summed into them. phi keeps the cell's DoF values.
-        phi.reinit(cell);
-        phi.gather_evaluate(src, dealii::EvaluationFlags::values);
-        for (unsigned int f = 0; f < 2 * dim; ++f)
-          {
-            const dealii::types::boundary_id id =
-              matrix_free.get_faces_by_cells_boundary_id(cell, f)[0];
-            phi_m.reinit(cell, f);
-            phi_m.gather_evaluate(src, dealii::EvaluationFlags::values);
-            if (id == dealii::numbers::internal_face_boundary_id)
-              {
-                phi_p.reinit(cell, f);
-                phi_p.gather_evaluate(src, dealii::EvaluationFlags::values);
-                interior_face_fluxes(phi_m, phi_p, submit_m);
-              }
-            else
-              boundary_face_fluxes(phi_m, id, submit_m);
-            phi_m.integrate(dealii::EvaluationFlags::values);
-            const Number *face_rate = phi_m.begin_dof_values();
-            if (f == 0)
-              for (unsigned int i = 0; i < n_dofs; ++i)
-                rate[i] = face_rate[i];
-            else
-              for (unsigned int i = 0; i < n_dofs; ++i)
-                rate[i] += face_rate[i];
-          }
-        submit_cell_flux(phi);
-        phi.integrate(dealii::EvaluationFlags::gradients, rate, true);
-
-        // k = M^{-1} R, then the two-register update of the cell's DoFs.
-        phi_w.reinit(cell);
-        inverse.apply(rate, rate);
-        if (!first_stage)
-          phi_w.read_dof_values(solution);
-        const Number *w =
-          first_stage ? phi.begin_dof_values() : phi_w.begin_dof_values();
-        Number *const w_new  = phi_w.begin_dof_values();
-        Number *const r_next = phi.begin_dof_values();
-        for (unsigned int i = 0; i < n_dofs; ++i)
-          {
-            const Number w_i = w[i], k_i = rate[i];
-            w_new[i]  = w_i + b * k_i;
-            r_next[i] = w_i + a * k_i;
-          }
-        phi_w.set_dof_values(solution);
-        if (!last_stage)
-          phi.set_dof_values(next);
       }
   }
 
