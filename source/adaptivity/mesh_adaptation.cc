@@ -18,6 +18,7 @@
 #include <regolith/adaptivity/line_mesh_adaptation.h>
 #include <regolith/adaptivity/mesh_adaptation.h>
 #include <regolith/base/exceptions.h>
+#include <regolith/dg/dof_numbering.h>
 
 #include <algorithm>
 
@@ -66,16 +67,11 @@ namespace regolith::adaptivity
       using namespace dealii;
       const MPI_Comm                comm = tria.get_communicator();
       const hp::FECollection<dim>   fe   = dof_handler.get_fe_collection();
-      const types::global_dof_index dofs_per_cell = fe[0].n_dofs_per_cell();
 
-      // Cell weights for p4est's repartitioning: the matrix-free work per
-      // cell scales with its number of DoFs.
-      boost::signals2::scoped_connection weights = tria.signals.weight.connect(
-        [dofs_per_cell](const typename Triangulation<dim>::cell_iterator &,
-                        const typename Triangulation<dim>::CellStatus) {
-          return static_cast<unsigned int>(dofs_per_cell);
-        });
-
+      // No cell weights: every cell costs the same (one degree, one
+      // system), and p4est's unweighted partition is also what a resumed
+      // run recreates (repartition_with_transfer()), which keeps restarts
+      // bitwise.
       tria.prepare_coarsening_and_refinement();
       {
         parallel::distributed::SolutionTransfer<dim, dg::VectorType> transfer(
@@ -83,7 +79,7 @@ namespace regolith::adaptivity
         solution.update_ghost_values();
         transfer.prepare_for_coarsening_and_refinement(solution);
         tria.execute_coarsening_and_refinement();
-        dof_handler.distribute_dofs(fe);
+        dg::distribute_dofs(dof_handler, fe[0]);
         solution.reinit(dof_handler.locally_owned_dofs(),
                         DoFTools::extract_locally_relevant_dofs(dof_handler),
                         comm);
@@ -113,6 +109,37 @@ namespace regolith::adaptivity
                                          tria.get_communicator()) == 1;
     }
   } // namespace
+
+
+
+  template <int dim>
+  void
+  repartition_with_transfer(dealii::parallel::TriangulationBase<dim> &tria,
+                            dealii::DoFHandler<dim> &dof_handler,
+                            dg::VectorType          &solution)
+  {
+    using namespace dealii;
+    // p4est has no 1D; the shared 1D triangulation keeps its partition.
+    if constexpr (dim > 1)
+      {
+        auto *const distributed =
+          dynamic_cast<parallel::distributed::Triangulation<dim> *>(&tria);
+        if (distributed == nullptr)
+          return;
+        const MPI_Comm              comm = tria.get_communicator();
+        const hp::FECollection<dim> fe   = dof_handler.get_fe_collection();
+        parallel::distributed::SolutionTransfer<dim, dg::VectorType> transfer(
+          dof_handler);
+        solution.update_ghost_values();
+        transfer.prepare_for_coarsening_and_refinement(solution);
+        distributed->repartition();
+        dg::distribute_dofs(dof_handler, fe[0]);
+        solution.reinit(dof_handler.locally_owned_dofs(),
+                        DoFTools::extract_locally_relevant_dofs(dof_handler),
+                        comm);
+    transfer.interpolate(solution);
+      }
+  }
 
 
 
@@ -427,6 +454,18 @@ namespace regolith::adaptivity
     return true;
   }
 
+  template void
+  repartition_with_transfer(dealii::parallel::TriangulationBase<1> &,
+                            dealii::DoFHandler<1> &,
+                            dg::VectorType &);
+  template void
+  repartition_with_transfer(dealii::parallel::TriangulationBase<2> &,
+                            dealii::DoFHandler<2> &,
+                            dg::VectorType &);
+  template void
+  repartition_with_transfer(dealii::parallel::TriangulationBase<3> &,
+                            dealii::DoFHandler<3> &,
+                            dg::VectorType &);
   template class MeshAdaptation<1>;
   template class MeshAdaptation<2>;
   template class MeshAdaptation<3>;

@@ -16,8 +16,10 @@
 #include <regolith/drivers/fv_driver.h>
 #include <regolith/drivers/material_point.h>
 #include <regolith/eos/library.h>
+#include <regolith/io/output_directory.h>
 #include <regolith/material/material.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -25,6 +27,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace
@@ -42,7 +45,13 @@ namespace
     "                                        default, documentation and "
     "range\n"
     "  --help                                this text\n"
-    "Run under MPI with: mpirun -np N regolith FILE.prm\n";
+    "Run under MPI with: mpirun -np N regolith FILE.prm\n"
+    "Exit status: 0 success; 1 bad input (file, command line, parameters,\n"
+    "  initial data, output directory; nothing is written); 2 the run turned\n"
+    "  unphysical (the last good state is written); 3 an internal or system\n"
+    "  error (e.g. a full disk); 4 a requested verification check failed.\n"
+    "  With several MPI ranks an error found by one rank alone aborts all\n"
+    "  ranks with the same status.\n";
 
   void
   declare_parameters(dealii::ParameterHandler &prm)
@@ -150,6 +159,9 @@ namespace
          const unsigned int                          study_levels)
   {
     const drivers::DGDriver<dim> driver(prm, eos, MPI_COMM_WORLD);
+    const io::OutputDirectory    output(directory,
+                                     "Output/Output directory",
+                                     MPI_COMM_WORLD);
     driver.execute(directory, study_levels);
   }
 
@@ -161,7 +173,79 @@ namespace
                     const unsigned int                          study_levels)
   {
     const drivers::FVDriver<dim> driver(prm, eos, MPI_COMM_WORLD);
+    const io::OutputDirectory    output(directory,
+                                     "Output/Output directory",
+                                     MPI_COMM_WORLD);
     driver.execute(directory, study_levels);
+  }
+} // namespace
+
+
+namespace
+{
+  /// How long ranks wait for each other after an error before the run is
+  /// aborted (seconds): long enough for every rank to reach an error raised
+  /// by a collective check, short enough not to look like a hang.
+  constexpr double error_agreement_time = 10.;
+
+  /**
+   * Ends a run that failed with exit status @p status. On one rank, prints
+   * @p message and returns @p status. On several, the ranks first wait (at
+   * most error_agreement_time) for each other on @p error_comm, a
+   * communicator used for nothing else: if all of them arrive, the error was
+   * found collectively, rank 0 prints it and all return @p status; if not,
+   * the error is this rank's own (the others are waiting in some collective
+   * call), so this rank prints it and aborts all ranks with @p status,
+   * which mpirun returns. Never a hang.
+   */
+  int
+  end_with_error(const int          status,
+                 const std::string &message,
+                 MPI_Comm           error_comm)
+  {
+    const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(
+      MPI_COMM_WORLD);
+    if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) == 1)
+      {
+        std::cerr << message << std::endl;
+        return status;
+      }
+    MPI_Request request;
+    MPI_Ibarrier(error_comm, &request);
+    const auto start = std::chrono::steady_clock::now();
+    int        done  = 0;
+    while (!done)
+      {
+        MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+        if (done)
+          break;
+        if (std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                          start)
+              .count() > error_agreement_time)
+          {
+            std::cerr << message << " (found on MPI rank " << rank
+                      << " alone; aborting all ranks)" << std::endl;
+            MPI_Abort(MPI_COMM_WORLD, status);
+          }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+    if (rank == 0)
+      std::cerr << message << std::endl;
+    return status;
+  }
+
+
+  /// True if @p file_name holds at least one line that is not blank or a
+  /// comment.
+  bool
+  has_content(const std::string &file_name)
+  {
+    std::ifstream file(file_name);
+    std::string   line;
+    while (std::getline(file, line))
+      if (!dealii::Utilities::trim(line.substr(0, line.find('#'))).empty())
+        return true;
+    return false;
   }
 } // namespace
 
@@ -172,6 +256,18 @@ regolith::run_application(const std::vector<std::string> &arguments)
   const bool root =
     dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
   std::string file_name = "<command line>";
+  // For agreeing on errors only (end_with_error()).
+  const MPI_Comm error_comm =
+    dealii::Utilities::MPI::duplicate_communicator(MPI_COMM_WORLD);
+  struct FreeCommunicator
+  {
+    MPI_Comm comm;
+    ~FreeCommunicator()
+    {
+      MPI_Comm c = comm;
+      dealii::Utilities::MPI::free_communicator(c);
+    }
+  } free_error_comm{error_comm};
 
   try
     {
@@ -180,6 +276,14 @@ regolith::run_application(const std::vector<std::string> &arguments)
       unsigned int             study_levels     = 0;
       bool                     print_parameters = false;
       const unsigned int       argc             = arguments.size();
+      const auto               option_argument  = [&](unsigned int &i,
+                                       const std::string &what) {
+        check_input(i + 1 < argc,
+                    "command line",
+                    "option " + arguments[i] + " needs an argument: " + what +
+                      "\n" + usage);
+        return arguments[++i];
+      };
       for (unsigned int i = 0; i < argc; ++i)
         {
           const std::string arg = arguments[i];
@@ -191,14 +295,18 @@ regolith::run_application(const std::vector<std::string> &arguments)
             }
           else if (arg == "--print-parameters")
             print_parameters = true;
-          else if (arg == "--set" && i + 1 < argc)
-            overrides.push_back(arguments[++i]);
-          else if (arg == "--refinement-study" && i + 1 < argc)
+          else if (arg == "--set")
+            overrides.push_back(
+              option_argument(i, "\"Section/Subsection/Name=value\""));
+          else if (arg == "--refinement-study")
             {
-              const std::string levels = arguments[++i];
-              check_input(levels.find_first_not_of("0123456789") ==
+              const std::string levels =
+                option_argument(i, "a number of levels from 2 to 12");
+              check_input(!levels.empty() &&
+                            levels.find_first_not_of("0123456789") ==
                               std::string::npos &&
-                            std::stoi(levels) >= 2 && std::stoi(levels) <= 12,
+                            levels.size() < 4 && std::stoi(levels) >= 2 &&
+                            std::stoi(levels) <= 12,
                           "--refinement-study",
                           "expected a number of levels from 2 to 12, got '" +
                             levels + "'");
@@ -229,6 +337,10 @@ regolith::run_application(const std::vector<std::string> &arguments)
       file_name = prm_file;
       if (!std::filesystem::is_regular_file(prm_file))
         throw InputError("cannot open parameter file '" + prm_file + "'");
+      if (!has_content(prm_file))
+        throw InputError("the parameter file is empty (no 'set' or "
+                         "'subsection' line); start from a file in "
+                         "parameter_files/ or see --print-parameters");
       try
         {
           prm.parse_input(prm_file, "", false, false);
@@ -281,32 +393,35 @@ regolith::run_application(const std::vector<std::string> &arguments)
     }
   catch (const InputError &error)
     {
-      if (root)
-        std::cerr << "regolith: error in " << file_name << ": " << error.what()
-                  << std::endl;
-      return 1;
+      return end_with_error(1,
+                            "regolith: error in " + file_name + ": " +
+                              error.what(),
+                            error_comm);
     }
   catch (const UnphysicalStateError &error)
     {
-      if (root)
-        std::cerr << "regolith: run stopped: " << error.what() << std::endl;
-      return 2;
+      return end_with_error(2,
+                            std::string("regolith: run stopped: ") +
+                              error.what(),
+                            error_comm);
     }
   catch (const CheckFailed &error)
     {
-      if (root)
-        std::cerr << "regolith: " << error.what() << std::endl;
-      return 4;
+      return end_with_error(4,
+                            std::string("regolith: ") + error.what(),
+                            error_comm);
     }
   catch (const dealii::ExceptionBase &error)
     {
-      std::cerr << "regolith: error: " << message_of(error) << std::endl;
-      return 3;
+      return end_with_error(3,
+                            "regolith: error: " + message_of(error),
+                            error_comm);
     }
   catch (const std::exception &error)
     {
-      std::cerr << "regolith: error: " << error.what() << std::endl;
-      return 3;
+      return end_with_error(3,
+                            std::string("regolith: error: ") + error.what(),
+                            error_comm);
     }
   return 0;
 }

@@ -4,17 +4,21 @@
 #include <deal.II/base/utilities.h>
 
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_dgq.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/mapping_q1.h>
 
+#include <regolith/adaptivity/mesh_adaptation.h>
 #include <regolith/base/exceptions.h>
+#include <regolith/dg/dof_numbering.h>
 #include <regolith/drivers/dg_driver.h>
 #include <regolith/drivers/run_log.h>
 #include <regolith/drivers/run_reports.h>
 #include <regolith/drivers/run_settings.h>
 #include <regolith/postprocess/field_output.h>
 #include <regolith/postprocess/statistics_file.h>
+#include <regolith/problem/initial_state_check.h>
 
 #include <cmath>
 #include <cstdio>
@@ -178,7 +182,7 @@ namespace regolith::drivers
 
     run_settings.parse_parameters(prm);
     prm.enter_subsection("Output");
-    line_probe.parse_parameters(prm, "Output");
+    line_probe.parse_parameters(prm, "Output", geometry.lower, geometry.upper);
     field_format = postprocess::FieldOutput<dim>::parse_format(prm);
     prm.leave_subsection();
     checkpointing.parse_parameters(prm);
@@ -214,15 +218,37 @@ namespace regolith::drivers
                                       degree,
                                       comm,
                                       write_files);
-    const auto            tria =
-      checkpoints.resuming() ?
-                   checkpoints.create_triangulation(adaptation.enabled()) :
-                   box.create_triangulation(comm, problem.periodic, adaptation.enabled());
+    MappingQ1<dim>                                    mapping;
+    FESystem<dim>                                     fe(FE_DGQ<dim>(degree), dim + 2);
+    std::unique_ptr<parallel::TriangulationBase<dim>> tria;
+    DoFHandler<dim>                                   dof_handler;
 
-    MappingQ1<dim>  mapping;
-    FESystem<dim>   fe(FE_DGQ<dim>(degree), dim + 2);
-    DoFHandler<dim> dof_handler(*tria);
-    dof_handler.distribute_dofs(fe);
+    // The mesh and solution of a checkpoint: its refinement of the coarse
+    // mesh, the DoFs, and the solution, given the partition the run had
+    // (adaptivity::repartition_with_transfer()).
+    const auto load_checkpoint = [&](const io::Checkpointer<dim> &from,
+                                     dg::VectorType              &loaded) {
+      auto loaded_tria = from.create_triangulation(adaptation.enabled());
+      dof_handler.reinit(*loaded_tria);
+      dg::distribute_dofs(dof_handler, fe);
+      loaded.reinit(dof_handler.locally_owned_dofs(),
+                    DoFTools::extract_locally_relevant_dofs(dof_handler),
+                    comm);
+      from.read_solution(dof_handler, loaded);
+      adaptivity::repartition_with_transfer(*loaded_tria, dof_handler, loaded);
+      return loaded_tria;
+    };
+    dg::VectorType resumed_solution;
+    if (checkpoints.resuming())
+      tria = load_checkpoint(checkpoints, resumed_solution);
+    else
+      {
+        tria = box.create_triangulation(comm,
+                                        problem.periodic,
+                                        adaptation.enabled());
+        dof_handler.reinit(*tria);
+        dg::distribute_dofs(dof_handler, fe);
+      }
 
     dg::OperatorSettings<dim> settings;
     settings.eos        = eos;
@@ -260,9 +286,23 @@ namespace regolith::drivers
 
     problem::ConservedStateFunction<dim> initial(problem.solution, eos, 0.);
     if (checkpoints.resuming())
-      checkpoints.read_solution(dof_handler, solution);
+      {
+        solution.copy_locally_owned_data_from(resumed_solution);
+        resumed_solution.reinit(0);
+      }
     else
       {
+        // The user's data first (bad input, exit 1), then its projection.
+        problem::check_initial_state(
+          *problem.solution,
+          *eos,
+          mapping,
+          *tria,
+          degree,
+          [this](const std::string &q) {
+            return problem.initial_condition_entry(q);
+          },
+          comm);
         op->project(initial, solution);
         op->limit(solution);
       }
@@ -294,6 +334,29 @@ namespace regolith::drivers
                       " cells, " + std::to_string(dof_handler.n_dofs()) +
                       " DoFs");
         }
+
+    // The state the first step starts from must be admissible before
+    // anything is written; later states are checked after every step.
+    dg::AdmissibilityReport<dim> admissible;
+    double dt = op->compute_time_step(solution, run_settings.courant, admissible);
+    const auto all_admissible = [&]() {
+      return Utilities::MPI::min(admissible.admissible ? 1 : 0, comm) == 1 &&
+             dt > 0.;
+    };
+    if (!all_admissible())
+      {
+        const std::string where =
+          describe_inadmissible_state(admissible, comm, 0, 0.);
+        if (checkpoints.resuming())
+          throw UnphysicalStateError("The resumed state is inadmissible: " +
+                                     where);
+        throw InputError(
+          "Parameter <Discretization/Polynomial degree>: the initial data is "
+          "admissible, but its projection onto degree " +
+          std::to_string(degree) + " is not: " + where +
+          " Set Shock capturing/Positivity limiter = true, refine the mesh, "
+          "lower the degree or smooth the data.");
+      }
 
     std::unique_ptr<postprocess::FieldOutput<dim>>    fields;
     std::unique_ptr<postprocess::StatisticsFile<dim>> statistics;
@@ -346,7 +409,7 @@ namespace regolith::drivers
       }
 
     // Time loop.
-    double       time = 0., dt = 0.;
+    double       time        = 0.;
     unsigned int step        = 0;
     double       next_output = run_settings.output_interval > 0. ?
                                  run_settings.output_interval :
@@ -389,59 +452,58 @@ namespace regolith::drivers
       }
     io::RunState<dim> last_good_state;
 
+    // Stops the run after writing the last good state (fields and a
+    // checkpoint to resume from, e.g. with a smaller Courant number).
+    const auto stop_unphysical = [&]() {
+      std::string message =
+        describe_inadmissible_state(admissible, comm, step, time);
+      if (fields)
+        fields->write(mapping,
+                      dof_handler,
+                      last_good,
+                      last_good_state.time,
+                      &op->blending_factors());
+      const std::string saved =
+        checkpoints.write_last_good(dof_handler, last_good, last_good_state);
+      char good[64];
+      std::snprintf(good, sizeof(good), "%.9g", last_good_state.time);
+      if (!saved.empty())
+        message += " Checkpoint of the last good state (step " +
+                   std::to_string(last_good_state.step) + ", t = " + good +
+                   "): " + saved +
+                   " (continue with Checkpointing/Resume = true).";
+      throw UnphysicalStateError(message);
+    };
+
     Timer stepping_timer;
     stepping_timer.stop();
     while (time < run_settings.end_time * (1. - 1e-12) &&
            step < run_settings.max_steps)
       {
-        dg::AdmissibilityReport<dim> admissible;
-        dt = op->compute_time_step(solution, run_settings.courant, admissible);
-        if (Utilities::MPI::min(admissible.admissible ? 1 : 0, comm) == 0 ||
-            dt <= 0.)
-          {
-            // Stop after writing the last good state (fields and a
-            // checkpoint to resume from, e.g. with a smaller Courant number).
-            std::string message =
-              describe_inadmissible_state(admissible, comm, step, time);
-            if (last_good.size() > 0)
-              {
-                if (fields)
-                  fields->write(mapping,
-                                dof_handler,
-                                last_good,
-                                last_good_state.time,
-                                &op->blending_factors());
-                const std::string saved =
-                  checkpoints.write_last_good(dof_handler,
-                                              last_good,
-                                              last_good_state);
-                char good[64];
-                std::snprintf(good, sizeof(good), "%.9g", last_good_state.time);
-                if (!saved.empty())
-                  message += " Checkpoint of the last good state (step " +
-                             std::to_string(last_good_state.step) +
-                             ", t = " + good + "): " + saved +
-                             " (continue with Checkpointing/Resume = true).";
-              }
-            throw UnphysicalStateError(message);
-          }
-        dt = std::min({dt, run_settings.end_time - time, next_output - time});
+        const double step_dt =
+          std::min({dt, run_settings.end_time - time, next_output - time});
         last_good       = solution;
         last_good_state = run_state();
 
         stepping_timer.start();
-        integrator.perform_time_step(*op, time, dt, solution);
+        integrator.perform_time_step(*op, time, step_dt, solution);
         stepping_timer.stop();
-        time += dt;
+        time += step_dt;
         ++step;
         dof_steps += dof_handler.n_dofs();
+
+        // Every new state, the last one included, is checked before it is
+        // reported; the check also gives the next step.
+        dt = op->compute_time_step(solution, run_settings.courant, admissible);
+        if (!all_admissible())
+          stop_unphysical();
 
         const bool output_now = time >= next_output * (1. - 1e-12);
         if (statistics &&
             (step % run_settings.statistics_interval == 0 || output_now))
           statistics->write(step,
                             time,
-                            dt,
+                            step_dt,
                             op->compute_integrals(solution),
                             tria->n_global_active_cells());
         if (output_now)
@@ -458,13 +520,41 @@ namespace regolith::drivers
         if (adaptation.due(step) && time < run_settings.end_time * (1. - 1e-12))
           if (adapt())
             {
-              last_good       = solution;
-              last_good_state = run_state();
+              // A transferred and limited state keeps its cell means; were
+              // it inadmissible, last_good (on the old mesh) could not be
+              // written on the new one.
+              dt = op->compute_time_step(solution,
+                                         run_settings.courant,
+                                         admissible);
+              if (!all_admissible())
+                throw UnphysicalStateError(
+                  "After the mesh adaptation of step " + std::to_string(step) +
+                  ": " + describe_inadmissible_state(admissible, comm, step, time));
             }
-        checkpoints.write_if_due(dof_handler, solution, run_state());
+        // After a checkpoint, an adaptive 2D/3D run goes on from the mesh
+        // it wrote, rebuilt as a resumed run rebuilds it: deal.II numbers a
+        // refined mesh's cells by its history (and MatrixFree batches them
+        // by those numbers), so this keeps a resumed run bitwise equal to
+        // an uninterrupted one with the same checkpoint steps.
+        const std::string written =
+          checkpoints.write_if_due(dof_handler, solution, run_state());
+        if (!written.empty() && dim > 1 && adaptation.enabled())
+          {
+            io::CheckpointSettings again = checkpointing;
+            again.resume                 = true;
+            const io::Checkpointer<dim> checkpoint(
+              again, directory, box, problem.periodic, degree, comm, false);
+            dg::VectorType loaded;
+            auto           loaded_tria = load_checkpoint(checkpoint, loaded);
+            op->reinit(mapping, dof_handler);
+            op->initialize_vector(solution);
+            solution.copy_locally_owned_data_from(loaded);
+            integrator.reinit(solution);
+            tria = std::move(loaded_tria);
+          }
         log.progress(step,
                      time,
-                     dt,
+                     step_dt,
                      run_settings.end_time,
                      wall_timer.wall_time(),
                      dof_steps * result.n_rk_stages /

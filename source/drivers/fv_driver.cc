@@ -67,7 +67,7 @@ namespace regolith::drivers
     problem.parse_parameters(prm, eos, geometry);
     settings.parse_parameters(prm);
     prm.enter_subsection("Output");
-    line_probe.parse_parameters(prm, "Output");
+    line_probe.parse_parameters(prm, "Output", geometry.lower, geometry.upper);
     prm.leave_subsection();
 
     prm.enter_subsection("Finite volume");

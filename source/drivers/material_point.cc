@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: 2026 the regolith authors
 #include <deal.II/base/utilities.h>
 
+#include <regolith/io/output_directory.h>
 #include <regolith/base/exceptions.h>
 #include <regolith/drivers/material_point.h>
 #include <regolith/material/load_paths.h>
@@ -306,7 +307,9 @@ namespace regolith::drivers
             temperatures[std::min<std::size_t>(c, temperatures.size() - 1)]);
       }
 
-    std::filesystem::create_directories(output_directory);
+    const io::OutputDirectory output(output_directory,
+                                     "Output/Output directory",
+                                     MPI_COMM_WORLD);
     for (unsigned int c = 0; c < n_cases; ++c)
       {
         const auto                &m     = *materials[c];

@@ -93,12 +93,9 @@ namespace regolith::drivers
       {
         std::snprintf(text,
                       sizeof(text),
-                      "The initial state is inadmissible: density = %.6g "
-                      "kg/m^3, specific internal energy = %.6g J/kg at x = "
-                      "(%.6g, %.6g, %.6g), a quadrature point of the "
-                      "projected initial data. A high polynomial degree on a "
-                      "coarse mesh overshoots at discontinuities: refine the "
-                      "mesh, lower the degree or smooth the data.",
+                      "density = %.6g kg/m^3, specific internal energy = "
+                      "%.6g J/kg at x = (%.6g, %.6g, %.6g), a quadrature "
+                      "point of the discrete state.",
                       data[0],
                       data[1],
                       data[2],

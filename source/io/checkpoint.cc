@@ -720,13 +720,13 @@ namespace regolith::io
 
 
   template <int dim>
-  void
+  std::string
   Checkpointer<dim>::write_if_due(const dealii::DoFHandler<dim> &dof_handler,
                                   const dg::VectorType          &solution,
                                   const RunState<dim>           &state)
   {
     if (!may_write || !settings.enabled())
-      return;
+      return "";
     bool due =
       settings.step_interval > 0 && state.step % settings.step_interval == 0;
     if (!due && settings.wall_clock_minutes > 0.)
@@ -734,8 +734,7 @@ namespace regolith::io
       due =
         dealii::Utilities::MPI::broadcast(comm, wall_clock.wall_time(), 0) >=
         60. * settings.wall_clock_minutes;
-    if (due)
-      write(dof_handler, solution, state);
+    return due ? write(dof_handler, solution, state) : "";
   }
 
 

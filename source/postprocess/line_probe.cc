@@ -8,6 +8,7 @@
 
 #include <fstream>
 #include <iomanip>
+#include <sstream>
 
 namespace regolith::postprocess
 {
@@ -38,7 +39,9 @@ namespace regolith::postprocess
   template <int dim>
   void
   LineProbe<dim>::parse_parameters(dealii::ParameterHandler &prm,
-                                   const std::string        &path)
+                                   const std::string        &path,
+                                   const dealii::Point<dim> &lower,
+                                   const dealii::Point<dim> &upper)
   {
     prm.enter_subsection("Line probe");
     const unsigned int n = prm.get_integer("Number of points");
@@ -50,6 +53,28 @@ namespace regolith::postprocess
     check_input(n != 1,
                 path + "/Line probe/Number of points",
                 "must be 0 (off) or at least 2");
+    if (n > 0)
+      for (const auto &[name, point] :
+           {std::make_pair("Start point", a), std::make_pair("End point", b)})
+        {
+          std::ostringstream coordinates, box_lower, box_upper;
+          bool               inside = true;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const double tolerance = 1e-10 * (upper[d] - lower[d]);
+              inside = inside && point[d] >= lower[d] - tolerance &&
+                       point[d] <= upper[d] + tolerance;
+              const auto separator = d == 0 ? "" : ", ";
+              coordinates << separator << point[d];
+              box_lower << separator << lower[d];
+              box_upper << separator << upper[d];
+            }
+          check_input(inside,
+                      path + "/Line probe/" + name,
+                      "the point (" + coordinates.str() +
+                        ") lies outside the domain, the box from (" +
+                        box_lower.str() + ") to (" + box_upper.str() + ")");
+        }
     points.clear();
     for (unsigned int i = 0; i < n; ++i)
       {

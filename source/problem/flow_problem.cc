@@ -12,6 +12,8 @@
 #include <regolith/problem/riemann_problem.h>
 #include <regolith/problem/sedov_blast.h>
 
+#include <cctype>
+
 namespace regolith::problem
 {
   namespace
@@ -191,7 +193,9 @@ namespace regolith::problem
         "be set on both faces of a direction. Ids from 6 up are those of "
         "Geometry/Box/Boundary id regions. 'inflow' uses the subsection "
         "Inflow; 'exact solution' prescribes the exact solution of a "
-        "built-in case.");
+        "built-in case; 'outflow' is a characteristic far-field boundary "
+        "whose far field is the initial state at the boundary (waves leave "
+        "freely, incoming characteristics take the far-field values).");
       prm.enter_subsection("Inflow");
       ExpressionSolution<dim>::declare_parameters(prm);
       prm.leave_subsection();
@@ -399,7 +403,13 @@ namespace regolith::problem
         if (name == "reflective wall")
           boundaries.types[id] = dg::BoundaryType::reflective_wall;
         else if (name == "outflow")
-          boundaries.types[id] = dg::BoundaryType::outflow;
+          {
+            // The far field of a characteristic boundary is the initial
+            // state at the boundary.
+            boundaries.types[id] = dg::BoundaryType::outflow;
+            boundaries.far_field_states[id] =
+              std::make_shared<ConservedStateFunction<dim>>(solution, eos, 0.);
+          }
         else
           {
             const bool exact = name == "exact solution";
@@ -417,6 +427,18 @@ namespace regolith::problem
                                                             eos);
           }
       }
+  }
+
+
+  template <int dim>
+  std::string
+  FlowProblem<dim>::initial_condition_entry(const std::string &quantity) const
+  {
+    if (type == "expressions")
+      return "Initial conditions/Expressions/" + quantity;
+    std::string section = type;
+    section[0]          = std::toupper(section[0]);
+    return "Initial conditions/" + section;
   }
 
 

@@ -34,13 +34,28 @@ namespace regolith::adaptivity
    * restriction (L2 projection), both conservative; the operator is then
    * set up again and limited, since a transferred solution keeps each
    * cell's mean but not necessarily positivity at the nodes. In 2D/3D
-   * p4est repartitions with cell weights (the DoFs per cell, which is what
-   * the matrix-free cost scales with); in 1D the mesh is a shared
+   * p4est repartitions by cell count (every cell costs the same); in 1D the mesh is a shared
    * triangulation known on every rank, so every rank sets the same flags
    * from the indicators of all cells and transfers the full solution. The flags
    * depend on each cell's indicator only (or on global sorting), so the mesh
    * does not depend on the number of ranks.
    */
+  /**
+   * Repartitions a p4est mesh (p4est's partition for coarsening, as after an
+   * adaptation) and moves @p solution with it; @p dof_handler is
+   * redistributed and @p solution gets its owned + relevant layout. Does
+   * nothing on a shared (1D) triangulation. A mesh loaded from a checkpoint
+   * comes partitioned by p4est's load, which differs from the partition the
+   * run had; this restores it, so that a resumed run batches its cells as
+   * the uninterrupted one and continues bit for bit.
+   */
+  template <int dim>
+  void
+  repartition_with_transfer(dealii::parallel::TriangulationBase<dim> &tria,
+                            dealii::DoFHandler<dim>                  &dof_handler,
+                            dg::VectorType                           &solution);
+
+
   template <int dim>
   class MeshAdaptation
   {

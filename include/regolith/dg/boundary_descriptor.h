@@ -28,7 +28,10 @@ namespace regolith::dg
    * What happens on each boundary id: a map from id to type and, for inflow,
    * the prescribed conserved state w(x, t) as a Function with one component
    * per conserved variable. "exact solution" in the parameter file is an
-   * inflow whose state is the problem's exact solution.
+   * inflow whose state is the problem's exact solution. An outflow boundary
+   * is a characteristic far-field boundary (physics/characteristic_boundary.h)
+   * whose far-field state is @p far_field_states, a conserved state w(x)
+   * evaluated once per mesh (its time is not changed).
    */
   template <int dim>
   struct BoundaryDescriptor
@@ -36,6 +39,8 @@ namespace regolith::dg
     std::map<dealii::types::boundary_id, BoundaryType> types;
     std::map<dealii::types::boundary_id, std::shared_ptr<dealii::Function<dim>>>
       inflow_states;
+    std::map<dealii::types::boundary_id, std::shared_ptr<dealii::Function<dim>>>
+      far_field_states;
 
     BoundaryType
     type(const dealii::types::boundary_id id) const

@@ -91,7 +91,10 @@ namespace regolith::dg
                 interior_face_fluxes(phi_m, phi_p, submit_m);
               }
             else
-              boundary_face_fluxes(phi_m, id, submit_m);
+              boundary_face_fluxes(phi_m,
+                                   id,
+                                   far_field_of_cell_face[cell * 2 * dim + f],
+                                   submit_m);
             phi_m.integrate(dealii::EvaluationFlags::values);
             const Number *face_rate = phi_m.begin_dof_values();
             if (f == 0)

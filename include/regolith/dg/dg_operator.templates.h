@@ -13,6 +13,7 @@
 #include <deal.II/matrix_free/tools.h>
 
 #include <regolith/dg/dg_operator.h>
+#include <regolith/physics/characteristic_boundary.h>
 #include <regolith/physics/conserved_state.h>
 #include <regolith/physics/numerical_flux.h>
 
@@ -230,12 +231,31 @@ namespace regolith::dg
 
     /// The flux out of the domain at the points of a boundary face (values
     /// of the interior side in @p phi) with boundary id @p id:
-    /// submit(q, flux) per point.
+    /// submit(q, flux) per point. @p far_field is the face's first entry in
+    /// the far-field tables (outflow boundaries only).
     template <typename Submit>
     void
     boundary_face_fluxes(const FaceEvaluation            &phi,
                          const dealii::types::boundary_id id,
+                         const unsigned int               far_field,
                          const Submit                    &submit) const;
+
+    /**
+     * Ghost states of a characteristic outflow boundary into values_p, with
+     * the interior pressure and sound speed in p_m and c_m: the waves of
+     * physics::characteristic_ghost_state(), the ghost energy from the EOS
+     * as e + (e(rho_g, p_g) - e(rho, p)), so that a uniform state equal to
+     * the far field is its own ghost state, and the interior state in lanes
+     * where the linearized ghost would be inadmissible.
+     */
+    void
+    far_field_ghost_states(const FaceEvaluation &phi,
+                           const unsigned int    far_field) const;
+
+    /// Evaluates the far-field states of all outflow boundary points of the
+    /// mesh into the far-field tables (once per reinit()).
+    void
+    setup_far_field();
 
     /// rho and e at the points of @p phi into @p density and @p energy.
     template <typename Evaluation>
@@ -275,6 +295,16 @@ namespace regolith::dg
     mutable dealii::AlignedVector<Number>      cell_rate;
     mutable dealii::AlignedVector<dealii::Tensor<1, dim, Number>> velocities;
     mutable dealii::Vector<double> boundary_value;
+    mutable dealii::AlignedVector<Number> e_ghost_roundtrip;
+
+    // Far-field states of outflow boundaries, primitive, per point of each
+    // outflow face (face batches, and the faces of cell batches for
+    // cell-centric stages); the offset tables give a face's first point or
+    // invalid_far_field.
+    static constexpr unsigned int invalid_far_field = ~0u;
+    dealii::AlignedVector<Number>                         far_rho, far_p;
+    dealii::AlignedVector<dealii::Tensor<1, dim, Number>> far_u;
+    std::vector<unsigned int> far_field_of_face, far_field_of_cell_face;
 
     // Limiter data (dg_limiter.templates.h): the inverse Vandermonde matrix
     // of the Legendre modes at the nodes, each mode's degree, scratch.
@@ -340,8 +370,89 @@ namespace regolith::dg
       v->resize(n_q_max);
     cell_rate.resize(CellEvaluation::static_dofs_per_cell);
     velocities.resize(n_q_max);
+    e_ghost_roundtrip.resize(n_q_max);
     boundary_value.reinit(n_components);
+    setup_far_field();
     setup_limiter();
+  }
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::setup_far_field()
+  {
+    using namespace dealii;
+    far_rho.clear();
+    far_p.clear();
+    far_u.clear();
+    const unsigned int n_inner = matrix_free.n_inner_face_batches();
+    far_field_of_face.assign(matrix_free.n_boundary_face_batches(),
+                             invalid_far_field);
+    far_field_of_cell_face.assign(cell_centric ?
+                                    matrix_free.n_cell_batches() * 2 * dim :
+                                    0,
+                                  invalid_far_field);
+
+    FaceEvaluation phi(matrix_free, true);
+    Vector<double> w(n_components);
+    // Appends the far-field states at the points of phi (lanes without a
+    // face repeat the first lane) and returns their first index.
+    const auto append = [&](const types::boundary_id id,
+                            const unsigned int       n_lanes) {
+      const Function<dim> &state = *settings.boundaries.far_field_states.at(id);
+      const unsigned int   first = far_rho.size();
+      for (unsigned int q = 0; q < phi.n_q_points; ++q)
+        {
+          const auto                 x = phi.quadrature_point(q);
+          Number                     rho_q, p_q;
+          Tensor<1, dim, Number>     u_q;
+          for (unsigned int v = 0; v < Number::size(); ++v)
+            {
+              Point<dim> point;
+              for (unsigned int d = 0; d < dim; ++d)
+                point[d] = x[d][v < n_lanes ? v : 0];
+              state.vector_value(point, w);
+              double kinetic = 0.;
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  u_q[d][v] = w[State::first_momentum + d] / w[0];
+                  kinetic += u_q[d][v] * u_q[d][v];
+                }
+              rho_q[v] = w[State::density];
+              p_q[v]   = settings.eos->pressure(
+                w[0], w[State::energy] / w[0] - 0.5 * kinetic);
+            }
+          far_rho.push_back(rho_q);
+          far_p.push_back(p_q);
+          far_u.push_back(u_q);
+        }
+      return first;
+    };
+
+    for (unsigned int face = n_inner;
+         face < n_inner + matrix_free.n_boundary_face_batches();
+         ++face)
+      {
+        const auto id = matrix_free.get_boundary_id(face);
+        if (settings.boundaries.type(id) != BoundaryType::outflow)
+          continue;
+        phi.reinit(face);
+        far_field_of_face[face - n_inner] =
+          append(id, matrix_free.n_active_entries_per_face_batch(face));
+      }
+    if (cell_centric)
+      for (unsigned int cell = 0; cell < matrix_free.n_cell_batches(); ++cell)
+        for (unsigned int f = 0; f < 2 * dim; ++f)
+          {
+            const auto id = matrix_free.get_faces_by_cells_boundary_id(cell, f)[0];
+            if (id == numbers::internal_face_boundary_id ||
+                settings.boundaries.type(id) != BoundaryType::outflow)
+              continue;
+            phi.reinit(cell, f);
+            far_field_of_cell_face[cell * 2 * dim + f] =
+              append(id, matrix_free.n_active_entries_per_cell_batch(cell));
+          }
   }
 
 
@@ -555,43 +666,97 @@ namespace regolith::dg
   void
   DGOperator<dim, k>::boundary_face_fluxes(const FaceEvaluation            &phi,
                                            const dealii::types::boundary_id id,
-                                           const Submit &submit) const
+                                           const unsigned int far_field,
+                                           const Submit      &submit) const
   {
     const auto         type = settings.boundaries.type(id);
     const unsigned int n_q  = phi.n_q_points;
     if (type == BoundaryType::inflow)
       settings.boundaries.inflow_states.at(id)->set_time(evaluation_time);
 
-    for (unsigned int q = 0; q < n_q; ++q)
-      values_p[q] = boundary_state(type,
-                                   id,
-                                   phi.get_value(q),
-                                   phi.get_normal_vector(q),
-                                   phi.quadrature_point(q));
     density_and_energy(phi, rho.data(), e.data());
     settings.eos->pressure_and_sound_speed(n_q,
                                            rho.data(),
                                            e.data(),
                                            p_m.data(),
                                            c_m.data());
+    if (type == BoundaryType::outflow)
+      far_field_ghost_states(phi, far_field);
+    else
+      for (unsigned int q = 0; q < n_q; ++q)
+        values_p[q] = boundary_state(type,
+                                     id,
+                                     phi.get_value(q),
+                                     phi.get_normal_vector(q),
+                                     phi.quadrature_point(q));
+    // evaluate_closure() overwrites rho and e: the interior's are not
+    // needed any more.
     evaluate_closure(n_q, values_p.data(), p_p.data(), c_p.data());
     for (unsigned int q = 0; q < n_q; ++q)
+      submit(q,
+             physics::numerical_flux<dim>(settings.flux,
+                                          phi.get_value(q),
+                                          values_p[q],
+                                          p_m[q],
+                                          p_p[q],
+                                          c_m[q],
+                                          c_p[q],
+                                          phi.get_normal_vector(q)));
+  }
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::far_field_ghost_states(const FaceEvaluation &phi,
+                                             const unsigned int far_field) const
+  {
+    Assert(far_field != invalid_far_field, dealii::ExcInternalError());
+    const unsigned int n_q = phi.n_q_points;
+    // Ghost density and pressure into rho_p and c_p (scratch), ghost
+    // velocity into velocities.
+    for (unsigned int q = 0; q < n_q; ++q)
       {
-        if (type == BoundaryType::outflow)
-          submit(q,
-                 physics::euler_normal_flux<dim>(phi.get_value(q),
+        const StateTensor w = phi.get_value(q);
+        const auto        u = physics::velocity<dim>(w);
+        physics::characteristic_ghost_state<dim>(rho[q],
+                                                 u,
                                                  p_m[q],
-                                                 phi.get_normal_vector(q)));
-        else
-          submit(q,
-                 physics::numerical_flux<dim>(settings.flux,
-                                              phi.get_value(q),
-                                              values_p[q],
-                                              p_m[q],
-                                              p_p[q],
-                                              c_m[q],
-                                              c_p[q],
-                                              phi.get_normal_vector(q)));
+                                                 c_m[q],
+                                                 far_rho[far_field + q],
+                                                 far_u[far_field + q],
+                                                 far_p[far_field + q],
+                                                 phi.get_normal_vector(q),
+                                                 rho_p[q],
+                                                 velocities[q],
+                                                 c_p[q]);
+      }
+    settings.eos->internal_energy(n_q, rho_p.data(), c_p.data(), e_p.data());
+    settings.eos->internal_energy(n_q,
+                                  rho.data(),
+                                  p_m.data(),
+                                  e_ghost_roundtrip.data());
+    const unsigned int n_lanes = Number::size();
+    for (unsigned int q = 0; q < n_q; ++q)
+      {
+        const StateTensor w_m = phi.get_value(q);
+        const Number      e_g = e[q] + (e_p[q] - e_ghost_roundtrip[q]);
+        StateTensor       w_g;
+        w_g[State::density] = rho_p[q];
+        Number kinetic      = Number();
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            w_g[State::first_momentum + d] = rho_p[q] * velocities[q][d];
+            kinetic += velocities[q][d] * velocities[q][d];
+          }
+        w_g[State::energy] = rho_p[q] * (e_g + Number(0.5) * kinetic);
+        for (unsigned int c = State::energy + 1; c < n_components; ++c)
+          w_g[c] = w_m[c] / w_m[State::density] * rho_p[q];
+        for (unsigned int v = 0; v < n_lanes; ++v)
+          if (!(settings.eos->is_admissible(rho_p[q][v], e_g[v])))
+            for (unsigned int c = 0; c < n_components; ++c)
+              w_g[c][v] = w_m[c][v];
+        values_p[q] = w_g;
       }
   }
 
@@ -658,7 +823,6 @@ namespace regolith::dg
               w_p[c][v] = boundary_value[c];
           }
       }
-    // outflow: w_p = w_m, the flux is the interior physical flux.
     return w_p;
   }
 
@@ -679,6 +843,8 @@ namespace regolith::dg
         phi.gather_evaluate(src, dealii::EvaluationFlags::values);
         boundary_face_fluxes(phi,
                              matrix_free.get_boundary_id(face),
+                             far_field_of_face[face -
+                                               matrix_free.n_inner_face_batches()],
                              [&](const unsigned int q, const StateTensor &f) {
                                phi.submit_value(-f, q);
                              });

@@ -140,8 +140,9 @@ namespace regolith::io
     read_solution(const dealii::DoFHandler<dim> &dof_handler,
                   dg::VectorType                &solution) const;
 
-    /// After a step: writes if the step or wall-clock interval has passed.
-    void
+    /// After a step: writes if the step or wall-clock interval has passed;
+    /// returns the checkpoint's path, or "" if none was written.
+    std::string
     write_if_due(const dealii::DoFHandler<dim> &dof_handler,
                  const dg::VectorType          &solution,
                  const RunState<dim>           &state);

@@ -30,9 +30,16 @@ namespace regolith::postprocess
     static void
     declare_parameters(dealii::ParameterHandler &prm);
 
-    /// Reads "Line probe" from the current subsection; @p path for errors.
+    /**
+     * Reads "Line probe" from the current subsection; @p path for errors.
+     * Both end points must lie in the box [@p lower, @p upper] (the domain),
+     * so that every point of the segment does.
+     */
     void
-    parse_parameters(dealii::ParameterHandler &prm, const std::string &path);
+    parse_parameters(dealii::ParameterHandler &prm,
+                     const std::string        &path,
+                     const dealii::Point<dim> &lower,
+                     const dealii::Point<dim> &upper);
 
     bool
     enabled() const

@@ -40,6 +40,11 @@ namespace regolith::problem
     /// The mesh's boundary ids (box faces and Boundary id regions).
     std::vector<unsigned int> ids;
 
+    /// The parameter that sets the initial @p quantity ("Density",
+    /// "Velocity" or "Pressure"), for error messages.
+    std::string
+    initial_condition_entry(const std::string &quantity) const;
+
     /// Human-readable table of the boundary conditions, for the log.
     std::string
     describe_boundaries() const;
