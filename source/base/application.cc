@@ -278,10 +278,9 @@ regolith::run_application(const std::vector<std::string> &arguments)
       const unsigned int       argc             = arguments.size();
       const auto               option_argument  = [&](unsigned int &i,
                                        const std::string &what) {
-        check_input(i + 1 < argc,
-                    "command line",
-                    "option " + arguments[i] + " needs an argument: " + what +
-                      "\n" + usage);
+        if (i + 1 >= argc)
+          throw InputError("option " + arguments[i] +
+                           " needs an argument: " + what + "\n" + usage);
         return arguments[++i];
       };
       for (unsigned int i = 0; i < argc; ++i)

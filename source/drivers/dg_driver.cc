@@ -588,6 +588,10 @@ namespace regolith::drivers
       relative_change(initial_integrals.energy, final_integrals.energy);
     result.momentum_change =
       momentum_change(initial_integrals, final_integrals);
+    result.min_density  = final_integrals.min_density;
+    result.max_density  = final_integrals.max_density;
+    result.min_pressure = final_integrals.min_pressure;
+    result.max_pressure = final_integrals.max_pressure;
     if (problem.solution->is_exact())
       result.errors = postprocess::compute_error_norms(mapping,
                                                        dof_handler,
