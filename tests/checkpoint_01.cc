@@ -3,9 +3,13 @@
 //
 // Checkpoint/restart continues a run exactly. For 1D (Sod, degree 2, shared
 // triangulation, own cell format), 2D (periodic isentropic vortex, degree
-// 2, a locally refined patch with hanging faces, HDF5 fields) and 3D (Sod
-// along x, degree 1, VTU fields), with statistics rows, line probes and
-// field outputs falling inside both halves:
+// 2, a locally refined patch with hanging faces, HDF5 fields) and 3D (a
+// Riemann problem along x, degree 1, VTU fields), with statistics rows, line probes and
+// field outputs falling inside both halves (3D: a Riemann problem with the
+// pressure ratio 2, which unlimited degree 1 keeps admissible at every
+// point the guard checks; Sod's face traces reach negative energies there,
+// and with a limiter the limiter's active set amplifies the round-off
+// between rank counts beyond the 1e-12 asserted here):
 //  A) 2N steps straight against N steps + checkpoint + resume to 2N, on the
 //     same ranks (this program runs on 1 and on 2 ranks): statistics.csv,
 //     every line probe, the VTU fields and the field-output series (PVD or
@@ -127,6 +131,9 @@ subsection Geometry
 end
 subsection Initial conditions
   set Type = Riemann problem
+  subsection Riemann problem
+    set Right state = 0.5, 0, 0.5
+  end
 end
 subsection Boundary conditions
   set Types = 0: outflow, 1: outflow

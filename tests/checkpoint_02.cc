@@ -2,8 +2,8 @@
 // SPDX-FileCopyrightText: 2026 the regolith authors
 //
 // Checkpoints that a killed run leaves behind, inconsistent resumes and the
-// unphysical-state checkpoint (2D Sod along x, degree 1, p4est, Interval 5,
-// Keep 2):
+// unphysical-state checkpoint (2D Sod along x, degree 1, positivity
+// limiter, p4est, Interval 5, Keep 2):
 //  1. 15 steps keep checkpoints 10 and 15 only.
 //  2. The newest (15) is damaged (a data file cut to half its size), a
 //     later one (25) has a state.txt cut short, and a half-written
@@ -49,6 +49,9 @@ subsection Boundary conditions
 end
 subsection Discretization
   set Polynomial degree = 1
+end
+subsection Shock capturing
+  set Positivity limiter = true
 end
 subsection Time stepping
   set End time = 1
@@ -182,7 +185,9 @@ main(int argc, char **argv)
   const std::string toro_123 =
     "subsection Initial conditions\n  subsection Riemann problem\n    set "
     "Left state = 1, -2, 0.4\n    set Right state = 1, 2, 0.4\n  end\nend\n"
-    "subsection Time stepping\n  set End time = 0.15\nend\n";
+    "subsection Time stepping\n  set End time = 0.15\n"
+    "  set Step retries = 0\nend\n"
+    "subsection Shock capturing\n  set Positivity limiter = false\nend\n";
   const auto [unstable, why_full] = run(with("unstable", 1000, toro_123));
   // The state is symmetric about x = 0.5: which of the two mirror points is
   // reported first depends on round-off (cell batch order, SIMD width), so

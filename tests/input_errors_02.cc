@@ -10,8 +10,8 @@
 // stderr that names the file or entry, and nothing written: the output
 // directory does not exist afterwards, or, for resumes, is unchanged.
 // The last cases are runs that turn unphysical in their first and only step
-// (Courant number 50): exit status 2, the step named, and the last good
-// state written (the checkpoint of step 0), not a success.
+// (Courant number 50, no step retries): exit status 2, the step named, and
+// the last good state written (the checkpoint of step 0), not a success.
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -372,6 +372,8 @@ end
                         "Time stepping/Maximum number of steps=1",
                         set,
                         "Time stepping/End time=1",
+                        set,
+                        "Time stepping/Step retries=0",
                         set,
                         "Initial conditions/Expressions/Pressure=1 + "
                         "0.5*sin(6.28*x)"},

@@ -30,7 +30,22 @@ namespace regolith::dg
                       "false",
                       Patterns::Bool(),
                       "Zhang-Shu scaling towards the cell mean so that "
-                      "density and internal energy stay admissible.");
+                      "density and internal energy stay admissible at the "
+                      "points the guard checks; with SSP RK3 and the local "
+                      "Lax-Friedrichs flux the cell means then stay "
+                      "admissible (the time step also obeys the Zhang-Shu "
+                      "condition), see doc/user_guide.md.");
+    prm.declare_entry("Local density bounds",
+                      "false",
+                      Patterns::Bool(),
+                      "Keep the density at those points within the smallest "
+                      "and largest mean density of the cell and its face "
+                      "neighbours (a local maximum principle): no new "
+                      "density extrema at discontinuities. Stiff solids need "
+                      "it at free surfaces, where an overshoot of 1e-3 in "
+                      "density is a pressure of 1e-3 times the bulk modulus. "
+                      "It clips smooth extrema to first order: leave it off "
+                      "for smooth flows.");
     prm.leave_subsection();
   }
 
@@ -43,6 +58,7 @@ namespace regolith::dg
     alpha_max       = prm.get_double("Maximum blending factor");
     alpha_min       = prm.get_double("Minimum blending factor");
     positivity      = prm.get_bool("Positivity limiter");
+    density_bounds  = prm.get_bool("Local density bounds");
     prm.leave_subsection();
     check_input(alpha_min <= alpha_max,
                 "Shock capturing/Minimum blending factor",

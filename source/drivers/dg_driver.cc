@@ -82,6 +82,16 @@ namespace regolith::drivers
                       "1000000000",
                       Patterns::Integer(1),
                       "The run stops after this many steps (>= 1).");
+    prm.declare_entry(
+      "Step retries",
+      "4",
+      Patterns::Integer(0, 20),
+      "When a step ends in an inadmissible state, it is repeated from its "
+      "start with half the step size, at most this many times (0 to 20), "
+      "before the run stops as unphysical. The step size is set from the "
+      "wave speeds at the step's start; the positivity condition of Zhang & "
+      "Shu holds for each stage with that stage's speeds, which a fast "
+      "transient can raise within one step.");
     prm.leave_subsection();
 
     prm.enter_subsection("Output");
@@ -280,6 +290,11 @@ namespace regolith::drivers
                Utilities::MPI::n_mpi_processes(comm),
                n_simd_lanes,
                problem.describe_boundaries());
+    if (limiter.positivity && scheme != dg::TimeSteppingScheme::ssp_rk3)
+      log.message("Positivity limiter with a low-storage scheme: the cell "
+                  "means are kept admissible only by SSP RK3 (Time "
+                  "stepping/Scheme); here they may leave the admissible set "
+                  "between stages.");
     if (cell_centric_stages && n_simd_lanes == 1)
       log.message("Cell-centric stages: not used in a one-lane build "
                   "(REGOLITH_SIMD=off); the face-centric loop runs instead.");
@@ -485,25 +500,43 @@ namespace regolith::drivers
         last_good       = solution;
         last_good_state = run_state();
 
-        stepping_timer.start();
-        integrator.perform_time_step(*op, time, step_dt, solution);
-        stepping_timer.stop();
-        time += step_dt;
-        ++step;
-        dof_steps += dof_handler.n_dofs();
-
         // Every new state, the last one included, is checked before it is
-        // reported; the check also gives the next step.
-        dt = op->compute_time_step(solution, run_settings.courant, admissible);
-        if (!all_admissible())
-          stop_unphysical();
+        // reported; the check also gives the next step. An inadmissible
+        // one is retried from the step's start with half the step size.
+        double taken_dt = step_dt;
+        for (unsigned int retry = 0;; ++retry)
+          {
+            stepping_timer.start();
+            integrator.perform_time_step(*op, time, taken_dt, solution);
+            stepping_timer.stop();
+            dof_steps += dof_handler.n_dofs();
+            dt = op->compute_time_step(solution,
+                                       run_settings.courant,
+                                       admissible);
+            if (all_admissible())
+              break;
+            if (retry == run_settings.max_step_retries)
+              {
+                ++step;
+                time += taken_dt;
+                stop_unphysical();
+              }
+            solution = last_good;
+            taken_dt *= 0.5;
+            ++result.n_step_retries;
+            log.message("Step " + std::to_string(step + 1) +
+                        ": inadmissible state, repeated with half the step");
+          }
+        const double step_dt_taken = taken_dt;
+        time += step_dt_taken;
+        ++step;
 
         const bool output_now = time >= next_output * (1. - 1e-12);
         if (statistics &&
             (step % run_settings.statistics_interval == 0 || output_now))
           statistics->write(step,
                             time,
-                            step_dt,
+                            step_dt_taken,
                             op->compute_integrals(solution),
                             tria->n_global_active_cells());
         if (output_now)
@@ -554,7 +587,7 @@ namespace regolith::drivers
           }
         log.progress(step,
                      time,
-                     step_dt,
+                     step_dt_taken,
                      run_settings.end_time,
                      wall_timer.wall_time(),
                      dof_steps * result.n_rk_stages /
@@ -604,6 +637,11 @@ namespace regolith::drivers
     if (write_files && root)
       write_summary(directory + "/summary.json", result);
     log.finish(result.n_steps, result.wall_time, result.throughput);
+    if (result.n_step_retries > 0)
+      log.message(std::to_string(result.n_step_retries) +
+                  " step(s) were repeated with half the step size after an "
+                  "inadmissible state (Time stepping/Step retries); a "
+                  "smaller Courant number avoids that work.");
     if (!run_settings.quiet)
       log.message("Results in " + directory + "/");
     if (run_settings.wants("statistics"))

@@ -158,6 +158,7 @@ namespace regolith::drivers
         << "  \"n_dofs\": " << r.n_dofs << ",\n"
         << "  \"n_steps\": " << r.n_steps << ",\n"
         << "  \"n_rk_stages\": " << r.n_rk_stages << ",\n"
+        << "  \"n_step_retries\": " << r.n_step_retries << ",\n"
         << "  \"simd_lanes\": " << n_simd_lanes << ",\n"
         << "  \"final_time\": " << r.final_time << ",\n"
         << "  \"wall_time\": " << r.wall_time << ",\n"

@@ -86,6 +86,23 @@ namespace regolith::eos
                       dealii::Patterns::Double(0.),
                       "Constant c_v in J/(kg K), > 0, for the EOS's own "
                       "temperature (iron: 449).");
+    prm.declare_entry("Tension cutoff start",
+                      "0.85",
+                      dealii::Patterns::Double(0., 1.),
+                      "eta_cut = rho/rho0 below which the reference curve's "
+                      "tension is ramped linearly to zero, dimensionless, "
+                      "[0, 1]; 0 disables the cutoff; start = zero = 1: no "
+                      "tension at all (a fluid-like free surface).");
+    prm.declare_entry("Tension cutoff zero",
+                      "0.8",
+                      dealii::Patterns::Double(0., 1.),
+                      "eta_zero < eta_cut at which the ramped tension "
+                      "reaches zero, dimensionless, or 1 with eta_cut = 1.");
+    prm.declare_entry("Minimum pressure",
+                      "-1e300",
+                      dealii::Patterns::Double(),
+                      "Pressure floor P_min in Pa (minus the spall "
+                      "strength); -1e300 disables.");
   }
 
 
@@ -105,6 +122,14 @@ namespace regolith::eos
     check_input(c.gamma0 > 0., path + "/Gruneisen parameter", "must be > 0");
     specific_heat = prm.get_double("Specific heat");
     check_input(specific_heat > 0., path + "/Specific heat", "must be > 0");
+    tension_cutoff_start = prm.get_double("Tension cutoff start");
+    tension_cutoff_zero  = prm.get_double("Tension cutoff zero");
+    minimum_pressure     = prm.get_double("Minimum pressure");
+    check_input(tension_cutoff_start == 0. ||
+                  tension_cutoff_zero < tension_cutoff_start ||
+                  (tension_cutoff_zero == 1. && tension_cutoff_start == 1.),
+                path + "/Tension cutoff zero",
+                "must be < Tension cutoff start, or both 1 (no tension)");
     set_coefficients(c);
   }
 } // namespace regolith::eos

@@ -112,15 +112,24 @@ namespace regolith::eos
                                       double      &P_rho,
                                       double      &P_E) const
   {
-    const double eta   = rho / rho0;
-    const double mu    = eta - 1.;
-    const double omega = 1. + E / (E0 * eta * eta);
+    const double eta = rho / rho0;
+    const double mu  = eta - 1.;
+    // omega >= 1/2 keeps the form regular (it is singular at omega = 0);
+    // below, omega is held at 1/2, so that every state above the minimum
+    // internal energy (-c_v T_ref in expansion) has a finite pressure.
+    const double omega_raw = 1. + E / (E0 * eta * eta);
+    const bool   clamped   = omega_raw < 0.5;
+    const double omega     = clamped ? 0.5 : omega_raw;
+    // d omega/dE = 1/(E0 eta^2), d omega/d rho = -2 (omega - 1)/rho (0 if
+    // clamped), folded into the derivatives below.
+    const double d_omega = clamped ? 0. : 1.;
 
     // Compressed/cold form and its derivatives (PHYSICS_NOTES §1).
-    double Pc     = (a + b / omega) * rho * E + A * mu + B * mu * mu;
-    double Pc_E   = rho * (a + b / (omega * omega));
+    double Pc   = (a + b / omega) * rho * E + A * mu + B * mu * mu;
+    double Pc_E = rho * (a + b / omega - d_omega * b * (omega - 1.) /
+                                           (omega * omega));
     double Pc_rho = (a + b / omega) * E +
-                    2. * b * E * (omega - 1.) / (omega * omega) +
+                    d_omega * 2. * b * E * (omega - 1.) / (omega * omega) +
                     (A + 2. * B * mu) / rho0;
 
     // Tension cutoff: ramp the cold terms A mu + B mu^2 of Pc (used in
@@ -150,10 +159,13 @@ namespace regolith::eos
         const double X  = std::exp(-alpha * z * z);
         const double Y  = std::exp(-beta * z);
         const double Pe = a * rho * E + (b * rho * E / omega + A * mu * Y) * X;
-        const double Pe_E = a * rho + X * b * rho / (omega * omega);
+        const double Pe_E =
+          a * rho + X * b * rho *
+                      (1. / omega - d_omega * (omega - 1.) / (omega * omega));
         const double Pe_rho =
           a * E +
-          X * (b * E * (3. * omega - 2.) / (omega * omega) +
+          X * (b * E *
+                 (1. / omega + d_omega * 2. * (omega - 1.) / (omega * omega)) +
                A * Y * (1. / rho0 + mu * beta / (eta * rho))) +
           (b * rho * E / omega + A * mu * Y) * X * 2. * alpha * z / (eta * rho);
         if (E >= Ecv)
@@ -252,12 +264,16 @@ namespace regolith::eos
                       dealii::Patterns::Double(0., 1.),
                       "eta_cut = rho/rho0 below which the cold pressure in "
                       "the expanded regions is ramped linearly to zero, "
-                      "dimensionless, [0, 1); 0 disables the cutoff.");
+                      "dimensionless, [0, 1]; 0 disables the cutoff. Start = "
+                      "zero = 1: no tensile cold pressure at all, the model "
+                      "for a granular aggregate (with Minimum pressure = 0): "
+                      "expanded states keep their thermal pressure.");
     prm.declare_entry("Tension cutoff zero",
                       "0.8",
                       dealii::Patterns::Double(0., 1.),
                       "eta_zero < eta_cut at which the ramped cold pressure "
-                      "reaches zero, dimensionless, [0, eta_cut).");
+                      "reaches zero, dimensionless, [0, eta_cut), or 1 with "
+                      "eta_cut = 1.");
     prm.declare_entry("Minimum pressure",
                       "-1e300",
                       dealii::Patterns::Double(),
@@ -300,9 +316,11 @@ namespace regolith::eos
     minimum_pressure           = prm.get_double("Minimum pressure");
     specific_heat              = prm.get_double("Specific heat");
     check_input(tension_cutoff_start == 0. ||
-                  tension_cutoff_zero < tension_cutoff_start,
+                  tension_cutoff_zero < tension_cutoff_start ||
+                  (tension_cutoff_zero == 1. && tension_cutoff_start == 1.),
                 path + "/Tension cutoff zero",
-                "must be < Tension cutoff start");
+                "must be < Tension cutoff start, or both 1 (no tensile cold "
+                "pressure at all)");
     check_input(specific_heat > 0., path + "/Specific heat", "must be > 0");
     set_coefficients(c);
   }

@@ -4,6 +4,8 @@
 
 #include <deal.II/base/polynomial.h>
 
+#include <deal.II/distributed/tria_base.h>
+
 #include <regolith/dg/dg_operator.templates.h>
 
 #include <array>
@@ -60,13 +62,14 @@ namespace regolith::dg
   DGOperator<dim, k>::limit(VectorType &solution) const
   {
     const LimiterSettings &limiter = settings.limiter;
-    if (!limiter.positivity && !(limiter.shock_capturing && k > 0))
+    if (!limiter.positivity && !limiter.density_bounds &&
+        !(limiter.shock_capturing && k > 0))
       return;
+    if (limiter.density_bounds)
+      compute_density_means(solution);
 
     MassEvaluation     phi(matrix_free, 0, 1);
-    CellEvaluation     phi_q(matrix_free);
     const unsigned int n    = dealii::Utilities::pow(k + 1, dim);
-    const unsigned int n_q  = phi_q.n_q_points;
     const unsigned int n_qm = phi.n_q_points;
     const auto        &eos  = *settings.eos;
     blending                = 0.f;
@@ -184,45 +187,72 @@ namespace regolith::dg
                          ->active_cell_index()] = alpha;
             }
 
-        if (!limiter.positivity)
+        if (!limiter.positivity && !limiter.density_bounds)
           {
             phi.set_dof_values(solution);
             continue;
           }
 
-        // Zhang & Shu (2010): density, then internal energy, at the nodes
-        // and at the quadrature points of the cell integrals. The blended
-        // polynomial of all lanes is evaluated at the points once per batch.
-        phi_q.reinit(cell);
-        for (unsigned int i = 0; i < n_components * n; ++i)
-          phi_q.begin_dof_values()[i] = dofs[i];
-        phi_q.evaluate(dealii::EvaluationFlags::values);
-        const Number *values_q = phi_q.begin_values();
+        // Zhang & Shu (2010): density, then internal energy, at the points
+        // of PositivityPoints (the same the guard checks), evaluated for
+        // all lanes of the blended polynomial at once.
+        constexpr unsigned int n_p = PositivityPoints<dim, k>::n_points;
+        positivity_points.evaluate(n_components, dofs, point_values.data());
+        const Number *values_p = point_values.data();
 
         for (unsigned int v = 0; v < n_lanes; ++v)
           {
             if (!good_mean[v])
               continue;
             const double *wm = w_mean[v];
-            // Node i < n, or quadrature point i - n.
-            auto point = [&](const unsigned int i, double *w) {
+            auto          point = [&](const unsigned int i, double *w) {
               for (unsigned int c = 0; c < n_components; ++c)
-                w[c] =
-                  i < n ? dofs[c * n + i][v] : values_q[c * n_q + (i - n)][v];
+                w[c] = values_p[c * n_p + i][v];
             };
-            const double epsilon = 1e-10 * wm[0];
-            double       theta   = 1.;
-            for (unsigned int i = 0; i < n + n_q; ++i)
+            // Density: above epsilon and, with local bounds, within the
+            // means of the cell and its face neighbours.
+            double lower = 1e-10 * wm[0], upper = 1e300;
+            if (limiter.density_bounds)
+              {
+                const unsigned int index = cell * n_simd_lanes + v;
+                lower = upper = wm[0];
+                for (unsigned int j = neighbor_offsets[index];
+                     j < neighbor_offsets[index + 1];
+                     ++j)
+                  {
+                    const double neighbor =
+                      cell_density_means.local_element(neighbor_cells[j]);
+                    lower = std::min(lower, neighbor);
+                    upper = std::max(upper, neighbor);
+                  }
+                lower = std::max(lower, 1e-10 * wm[0]);
+              }
+            double theta = 1.;
+            for (unsigned int i = 0; i < n_p; ++i)
               {
                 double w[n_components];
                 point(i, w);
-                if (w[0] < epsilon)
-                  theta = std::min(theta, (wm[0] - epsilon) / (wm[0] - w[0]));
+                if (w[0] < lower)
+                  theta = std::min(theta, (wm[0] - lower) / (wm[0] - w[0]));
+                else if (w[0] > upper)
+                  theta = std::min(theta, (upper - wm[0]) / (w[0] - wm[0]));
+              }
+            if (!limiter.positivity)
+              {
+                if (theta < 1.)
+                  scale(v, theta);
+                continue;
               }
             // Energy: largest t with w_mean + t (w - w_mean) admissible,
-            // found by bisection since e_min(rho) depends on the EOS.
+            // found by bisection since e_min(rho) depends on the EOS; 60
+            // halvings resolve t to round-off, so that the result does not
+            // depend on the path (rank count, SIMD lanes) beyond round-off.
+            // The margin keeps the points strictly inside the set.
+            const double margin =
+              1e-10 * std::abs(internal_energy(wm) -
+                               eos.minimum_internal_energy(wm[0]));
             double theta_e = 1.;
-            for (unsigned int i = 0; i < n + n_q; ++i)
+            for (unsigned int i = 0; i < n_p; ++i)
               {
                 double w[n_components], x[n_components];
                 point(i, w);
@@ -230,13 +260,12 @@ namespace regolith::dg
                   for (unsigned int c = 0; c < n_components; ++c)
                     x[c] = wm[c] + t * theta * (w[c] - wm[c]);
                   const double e_x = internal_energy(x);
-                  return e_x > eos.minimum_internal_energy(x[0]) +
-                                 1e-10 * std::abs(internal_energy(wm));
+                  return e_x > eos.minimum_internal_energy(x[0]) + margin;
                 };
                 if (admissible(theta_e))
                   continue;
                 double lo = 0., hi = theta_e;
-                for (unsigned int it = 0; it < 40; ++it)
+                for (unsigned int it = 0; it < 60; ++it)
                   {
                     const double mid            = 0.5 * (lo + hi);
                     (admissible(mid) ? lo : hi) = mid;
@@ -249,5 +278,83 @@ namespace regolith::dg
           }
         phi.set_dof_values(solution);
       }
+  }
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::setup_density_bounds()
+  {
+    neighbor_offsets.clear();
+    neighbor_cells.clear();
+    if (!settings.limiter.density_bounds)
+      return;
+    const auto &tria =
+      dynamic_cast<const dealii::parallel::TriangulationBase<dim> &>(
+        matrix_free.get_dof_handler().get_triangulation());
+    cell_partitioner = tria.global_active_cell_index_partitioner().lock();
+    cell_density_means.reinit(cell_partitioner);
+    const auto local = [&](const auto &cell) {
+      return cell_partitioner->global_to_local(
+        cell->global_active_cell_index());
+    };
+    // Per lane of every cell batch: the cell's own entry, then those of its
+    // face neighbours (all children behind a hanging face, periodic ones
+    // included).
+    const unsigned int n_batches = matrix_free.n_cell_batches();
+    neighbor_offsets.assign(n_batches * n_simd_lanes + 1, 0);
+    own_cell.assign(n_batches * n_simd_lanes, 0);
+    for (unsigned int batch = 0; batch < n_batches; ++batch)
+      for (unsigned int v = 0; v < n_simd_lanes; ++v)
+        {
+          const unsigned int index = batch * n_simd_lanes + v;
+          neighbor_offsets[index]  = neighbor_cells.size();
+          if (v >= matrix_free.n_active_entries_per_cell_batch(batch))
+            continue;
+          const auto cell = matrix_free.get_cell_iterator(batch, v);
+          own_cell[index] = local(cell);
+          for (const unsigned int f : cell->face_indices())
+            {
+              if (cell->at_boundary(f) && !cell->has_periodic_neighbor(f))
+                continue;
+              const auto neighbor = cell->neighbor_or_periodic_neighbor(f);
+              if (!neighbor->has_children())
+                neighbor_cells.push_back(local(neighbor));
+              else
+                for (unsigned int c = 0; c < cell->face(f)->n_children(); ++c)
+                  neighbor_cells.push_back(local(
+                    cell->at_boundary(f) ?
+                      cell->periodic_neighbor_child_on_subface(f, c) :
+                      cell->neighbor_child_on_subface(f, c)));
+            }
+        }
+    neighbor_offsets.back() = neighbor_cells.size();
+  }
+
+
+
+  template <int dim, int k>
+  void
+  DGOperator<dim, k>::compute_density_means(const VectorType &solution) const
+  {
+    MassEvaluation phi(matrix_free, 0, 1);
+    for (unsigned int cell = 0; cell < matrix_free.n_cell_batches(); ++cell)
+      {
+        phi.reinit(cell);
+        phi.read_dof_values(solution);
+        phi.evaluate(dealii::EvaluationFlags::values);
+        Number mass = Number(), volume = Number();
+        for (unsigned int q = 0; q < phi.n_q_points; ++q)
+          {
+            mass += phi.get_value(q)[State::density] * phi.JxW(q);
+            volume += phi.JxW(q);
+          }
+        for (unsigned int v = 0;
+             v < matrix_free.n_active_entries_per_cell_batch(cell);
+             ++v)
+          cell_density_means.local_element(own_cell[cell * n_simd_lanes + v]) =
+            mass[v] / volume[v];
+      }
+    cell_density_means.update_ghost_values();
   }
 } // namespace regolith::dg

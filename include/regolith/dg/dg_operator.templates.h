@@ -13,6 +13,7 @@
 #include <deal.II/matrix_free/tools.h>
 
 #include <regolith/dg/dg_operator.h>
+#include <regolith/dg/positivity_points.h>
 #include <regolith/physics/characteristic_boundary.h>
 #include <regolith/physics/conserved_state.h>
 #include <regolith/physics/numerical_flux.h>
@@ -274,6 +275,13 @@ namespace regolith::dg
                      Number            *pressure,
                      Number            *sound_speed) const;
 
+    /// Position of point @p point of the PositivityPoints of lane @p lane
+    /// of cell batch @p cell (for error messages).
+    dealii::Point<dim>
+    point_location(unsigned int cell,
+                   unsigned int lane,
+                   unsigned int point) const;
+
     /// The exterior state on a non-periodic boundary face point.
     StateTensor
     boundary_state(BoundaryType                          type,
@@ -306,6 +314,14 @@ namespace regolith::dg
     dealii::AlignedVector<dealii::Tensor<1, dim, Number>> far_u;
     std::vector<unsigned int> far_field_of_face, far_field_of_cell_face;
 
+    // The points where admissibility is enforced and checked, with scratch
+    // for their values (components one after the other) and closure.
+    PositivityPoints<dim, k>                              positivity_points;
+    mutable dealii::AlignedVector<Number>                 point_values;
+    mutable dealii::AlignedVector<Number>                 point_rho, point_e,
+      point_p, point_c;
+    mutable dealii::AlignedVector<dealii::Tensor<1, dim, Number>> point_u;
+
     // Limiter data (dg_limiter.templates.h): the inverse Vandermonde matrix
     // of the Legendre modes at the nodes, each mode's degree, scratch.
     dealii::FullMatrix<double>    inverse_vandermonde;
@@ -315,6 +331,22 @@ namespace regolith::dg
 
     void
     setup_limiter();
+
+    // Local density bounds (LimiterSettings::density_bounds): the mean
+    // density of every locally owned and ghost cell, indexed by the global
+    // active cell index's partitioner, and per lane of each cell batch the
+    // entries of the cell itself and of its face neighbours (CSR).
+    std::shared_ptr<const dealii::Utilities::MPI::Partitioner> cell_partitioner;
+    mutable dealii::LinearAlgebra::distributed::Vector<double>
+                              cell_density_means;
+    std::vector<unsigned int> own_cell, neighbor_offsets, neighbor_cells;
+
+    void
+    setup_density_bounds();
+
+    /// Fills cell_density_means (with ghosts) from @p solution.
+    void
+    compute_density_means(const VectorType &solution) const;
   };
 
 
@@ -371,9 +403,15 @@ namespace regolith::dg
     cell_rate.resize(CellEvaluation::static_dofs_per_cell);
     velocities.resize(n_q_max);
     e_ghost_roundtrip.resize(n_q_max);
+    constexpr unsigned int n_p = PositivityPoints<dim, k>::n_points;
+    point_values.resize(n_components * n_p);
+    for (auto *v : {&point_rho, &point_e, &point_p, &point_c})
+      v->resize(n_p);
+    point_u.resize(n_p);
     boundary_value.reinit(n_components);
     setup_far_field();
     setup_limiter();
+    setup_density_bounds();
   }
 
 
@@ -647,6 +685,10 @@ namespace regolith::dg
                                            e_p.data(),
                                            p_p.data(),
                                            c_p.data());
+    settings.eos->positivity_wave_speed(
+      n_q, rho.data(), e.data(), p_m.data(), c_m.data());
+    settings.eos->positivity_wave_speed(
+      n_q, rho_p.data(), e_p.data(), p_p.data(), c_p.data());
     for (unsigned int q = 0; q < n_q; ++q)
       submit(q,
              physics::numerical_flux<dim>(settings.flux,
@@ -689,9 +731,13 @@ namespace regolith::dg
                                      phi.get_value(q),
                                      phi.get_normal_vector(q),
                                      phi.quadrature_point(q));
-    // evaluate_closure() overwrites rho and e: the interior's are not
-    // needed any more.
+    // The wave-speed bounds of both sides; evaluate_closure() overwrites
+    // rho and e with the exterior's.
+    settings.eos->positivity_wave_speed(
+      n_q, rho.data(), e.data(), p_m.data(), c_m.data());
     evaluate_closure(n_q, values_p.data(), p_p.data(), c_p.data());
+    settings.eos->positivity_wave_speed(
+      n_q, rho.data(), e.data(), p_p.data(), c_p.data());
     for (unsigned int q = 0; q < n_q; ++q)
       submit(q,
              physics::numerical_flux<dim>(settings.flux,
@@ -920,49 +966,77 @@ namespace regolith::dg
                                         const double              courant,
                                         AdmissibilityReport<dim> &report) const
   {
-    CellEvaluation phi(matrix_free);
-    double         max_rate = 0.;
-    report                  = AdmissibilityReport<dim>();
+    using Points           = PositivityPoints<dim, k>;
+    constexpr unsigned int n_p = Points::n_points;
+    CellEvaluation         phi(matrix_free);
+    double                 max_rate = 0.;
+    report                          = AdmissibilityReport<dim>();
     for (unsigned int cell = 0; cell < matrix_free.n_cell_batches(); ++cell)
       {
         phi.reinit(cell);
-        phi.gather_evaluate(solution, dealii::EvaluationFlags::values);
-        const unsigned int n_q = phi.n_q_points;
-        for (unsigned int q = 0; q < n_q; ++q)
-          values_m[q] = phi.get_value(q);
-        evaluate_closure(n_q, values_m.data(), p_m.data(), c_m.data());
+        phi.read_dof_values(solution);
+        positivity_points.evaluate(n_components,
+                                   phi.begin_dof_values(),
+                                   point_values.data());
+        // Density, velocity, internal energy, then one EOS call for all
+        // points of the batch.
+        for (unsigned int q = 0; q < n_p; ++q)
+          {
+            StateTensor w;
+            for (unsigned int c = 0; c < n_components; ++c)
+              w[c] = point_values[c * n_p + q];
+            point_rho[q] = w[State::density];
+            point_e[q]   = physics::specific_internal_energy<dim>(w);
+            point_u[q]   = physics::velocity<dim>(w);
+          }
+        settings.eos->pressure_and_sound_speed(n_p,
+                                               point_rho.data(),
+                                               point_e.data(),
+                                               point_p.data(),
+                                               point_c.data());
+        settings.eos->positivity_wave_speed(n_p,
+                                            point_rho.data(),
+                                            point_e.data(),
+                                            point_p.data(),
+                                            point_c.data());
+
+        // Inverse Jacobian of the (affine) cell; the rate per direction d is
+        // |(J^{-1} u)_d| + c |row_d(J^{-1})|.
+        phi.evaluate(dealii::EvaluationFlags::nothing);
+        const auto inv_j = phi.inverse_jacobian(0);
+        Number     row_norm[dim];
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            row_norm[d] = Number();
+            for (unsigned int j = 0; j < dim; ++j)
+              row_norm[d] += inv_j[d][j] * inv_j[d][j];
+            row_norm[d] = std::sqrt(row_norm[d]);
+          }
 
         const unsigned int n_lanes =
           matrix_free.n_active_entries_per_cell_batch(cell);
-        for (unsigned int q = 0; q < n_q; ++q)
+        for (unsigned int q = 0; q < n_p; ++q)
           {
-            const auto u     = physics::velocity<dim>(values_m[q]);
-            const auto inv_j = phi.inverse_jacobian(q);
-            Number     rate  = Number();
+            Number rate = Number();
             for (unsigned int d = 0; d < dim; ++d)
               {
-                Number u_ref = Number(), row_norm = Number();
+                Number u_ref = Number();
                 for (unsigned int j = 0; j < dim; ++j)
-                  {
-                    u_ref += inv_j[d][j] * u[j];
-                    row_norm += inv_j[d][j] * inv_j[d][j];
-                  }
-                rate += std::abs(u_ref) + c_m[q] * std::sqrt(row_norm);
+                  u_ref += inv_j[d][j] * point_u[q][j];
+                rate += std::abs(u_ref) + point_c[q] * row_norm[d];
               }
             for (unsigned int v = 0; v < n_lanes; ++v)
               {
                 max_rate             = std::max(max_rate, rate[v]);
-                const double density = values_m[q][0][v];
-                const double energy  = e[q][v];
+                const double density = point_rho[q][v];
+                const double energy  = point_e[q][v];
                 const bool   good =
                   settings.eos->is_admissible(density, energy) &&
                   std::isfinite(rate[v]);
                 if (!good && report.admissible)
                   {
                     report.admissible = false;
-                    const auto x      = phi.quadrature_point(q);
-                    for (unsigned int d = 0; d < dim; ++d)
-                      report.position[d] = x[d][v];
+                    report.position   = point_location(cell, v, q);
                     report.density         = density;
                     report.internal_energy = energy;
                   }
@@ -972,8 +1046,54 @@ namespace regolith::dg
     max_rate = dealii::Utilities::MPI::max(
       max_rate,
       matrix_free.get_dof_handler().get_communicator());
-    const double dt = courant / ((2. * fe_degree + 1.) * max_rate);
+    // The stability limit C/(2k+1) and, with the positivity limiter, the
+    // condition of Zhang & Shu (2010) on the smallest Gauss-Lobatto
+    // weight (PositivityPoints).
+    double factor = courant / (2. * fe_degree + 1.);
+    if (settings.limiter.positivity)
+      factor = std::min(factor, Points::smallest_lobatto_weight);
+    const double dt = factor / max_rate;
     return std::isfinite(dt) ? dt : 0.;
+  }
+
+
+
+  template <int dim, int k>
+  dealii::Point<dim>
+  DGOperator<dim, k>::point_location(const unsigned int cell,
+                                     const unsigned int lane,
+                                     const unsigned int point) const
+  {
+    // The unit-cell coordinates of the point, then the cell's mapping.
+    using Points                 = PositivityPoints<dim, k>;
+    const dealii::FE_DGQ<1>      fe(k);
+    const dealii::QGauss<1>      gauss(Points::n_gauss_1d);
+    const dealii::QGaussLobatto<1> lobatto(Points::n_lobatto_1d);
+    std::array<const dealii::Quadrature<1> *, dim> rule;
+    dealii::Quadrature<1> nodes(fe.get_unit_support_points());
+    unsigned int          index = point;
+    if (index < Points::n_nodes)
+      rule.fill(&nodes);
+    else if ((index -= Points::n_nodes) < Points::n_gauss)
+      rule.fill(&gauss);
+    else
+      {
+        index -= Points::n_gauss;
+        rule.fill(&gauss);
+        rule[index / Points::n_mixed] = &lobatto;
+        index %= Points::n_mixed;
+      }
+    dealii::Point<dim> unit;
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        const unsigned int n = rule[d]->size();
+        unit[d]              = rule[d]->point(index % n)[0];
+        index /= n;
+      }
+    const auto cell_iterator = matrix_free.get_cell_iterator(cell, lane);
+    return matrix_free.get_mapping_info()
+             .mapping_collection->operator[](0)
+             .transform_unit_to_real_cell(cell_iterator, unit);
   }
 
 

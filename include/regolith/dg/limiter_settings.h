@@ -17,7 +17,10 @@ namespace regolith::dg
    * full order. Positivity: the scaling limiter of Zhang & Shu (2010)
    * towards the cell mean, so that density and specific internal energy are
    * admissible (rho > eps, e > the EOS's minimum_internal_energy(rho)) at
-   * the nodes and quadrature points. Both conserve each cell's mean.
+   * the points of PositivityPoints (the unphysical-state guard checks the
+   * same points). Local density bounds: the same scaling keeps rho at those
+   * points within the means of the cell and its face neighbours. All
+   * conserve each cell's mean.
    */
   struct LimiterSettings
   {
@@ -25,6 +28,9 @@ namespace regolith::dg
     double alpha_max       = 0.05;
     double alpha_min       = 1e-3;
     bool   positivity      = false;
+    /// Keep rho at the positivity points within the smallest and largest
+    /// mean density of the cell and its face neighbours.
+    bool density_bounds = false;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);

@@ -36,6 +36,7 @@ namespace regolith::drivers
 
     double                   courant = 0., end_time = 0.;
     unsigned int             max_steps           = 0;
+    unsigned int             max_step_retries    = 0;
     double                   output_interval     = 0.;
     bool                     write_fields        = true;
     unsigned int             statistics_interval = 10;

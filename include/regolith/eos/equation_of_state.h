@@ -4,6 +4,7 @@
 
 #include <regolith/base/number_types.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -80,6 +81,33 @@ namespace regolith::eos
     virtual double
     minimum_internal_energy(double rho) const = 0;
 
+    /**
+     * Raises the sound speeds @p c of @p n states to
+     * \f$\max(c, |p| / (\rho\sqrt{2(e - e_{min}(\rho))}))\f$, a speed
+     * \f$\lambda\f$ for which the Lax–Friedrichs states
+     * \f$w \pm F(w)/\lambda\f$ keep \f$\rho e - \rho e_{min} \ge 0\f$ when
+     * \f$\lambda \ge |u| +\f$ that speed: one line of algebra gives
+     * \f$\rho' e' = (1 - u/\lambda)\rho e - p^2/(2\rho\lambda^2(1 - u/\lambda))\f$
+     * for any EOS (Zhang & Shu 2010, §2.3, there for an ideal gas), exact
+     * for a constant \f$e_{min}\f$. For the ideal gas the sound speed is
+     * always larger (\f$c^2 = \gamma(\gamma-1)e \ge (\gamma-1)^2e/2\f$,
+     * so it does nothing here); for a stiffened gas only while
+     * \f$p > -0.62\pi\f$ (\f$\gamma = 4.4\f$), and for solids not near the
+     * cold curve, where p is large and e small.
+     */
+    virtual void
+    positivity_wave_speed(unsigned int            n,
+                          const VectorizedNumber *rho,
+                          const VectorizedNumber *e,
+                          const VectorizedNumber *p,
+                          VectorizedNumber       *c) const = 0;
+    virtual void
+    positivity_wave_speed(unsigned int  n,
+                          const double *rho,
+                          const double *e,
+                          const double *p,
+                          double       *c) const = 0;
+
     /// Reference density (kg/m^3) used to scale tolerances; 1 for gases.
     virtual double
     reference_density() const
@@ -143,6 +171,10 @@ namespace regolith::eos
    *   double temperature(double rho, double e) const;
    *   double minimum_internal_energy(double rho) const;
    *   static std::string name();
+   *   static constexpr bool sound_speed_bounds_positivity;
+   *
+   * (the last true if c >= |p| / (rho sqrt(2 (e - e_min))) holds for every
+   * admissible state, see positivity_wave_speed()).
    */
   template <typename Model>
   class EquationOfStateAdapter : public EquationOfState, public Model
@@ -232,8 +264,45 @@ namespace regolith::eos
       return Model::minimum_internal_energy(rho);
     }
 
+    void
+    positivity_wave_speed(const unsigned int      n,
+                          const VectorizedNumber *rho,
+                          const VectorizedNumber *e,
+                          const VectorizedNumber *p,
+                          VectorizedNumber       *c) const override
+    {
+      if constexpr (!Model::sound_speed_bounds_positivity)
+        for (unsigned int i = 0; i < n; ++i)
+          for (unsigned int v = 0; v < VectorizedNumber::size(); ++v)
+            c[i][v] = raised_speed(rho[i][v], e[i][v], p[i][v], c[i][v]);
+    }
+
+    void
+    positivity_wave_speed(const unsigned int n,
+                          const double      *rho,
+                          const double      *e,
+                          const double      *p,
+                          double            *c) const override
+    {
+      if constexpr (!Model::sound_speed_bounds_positivity)
+        for (unsigned int i = 0; i < n; ++i)
+          c[i] = raised_speed(rho[i], e[i], p[i], c[i]);
+    }
+
     using EquationOfState::internal_energy;
     using EquationOfState::pressure;
     using EquationOfState::temperature;
+
+  private:
+    double
+    raised_speed(const double rho,
+                 const double e,
+                 const double p,
+                 const double c) const
+    {
+      const double margin = e - Model::minimum_internal_energy(rho);
+      return margin > 0. ? std::max(c, std::abs(p) / (rho * std::sqrt(2. * margin))) :
+                           c;
+    }
   };
 } // namespace regolith::eos

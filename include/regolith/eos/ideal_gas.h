@@ -18,6 +18,9 @@ namespace regolith::eos
   public:
     IdealGas(const double gamma = 1.4, const double cv = 717.5);
 
+    /// See EquationOfStateAdapter and positivity_wave_speed().
+    static constexpr bool sound_speed_bounds_positivity = true;
+
     static std::string
     name()
     {

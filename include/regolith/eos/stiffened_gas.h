@@ -23,6 +23,9 @@ namespace regolith::eos
                  const double pi    = 6.e8,
                  const double cv    = 1816.);
 
+    /// See EquationOfStateAdapter and positivity_wave_speed().
+    static constexpr bool sound_speed_bounds_positivity = false;
+
     static std::string
     name()
     {

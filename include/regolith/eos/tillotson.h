@@ -41,7 +41,8 @@ namespace regolith::eos
    * the blend term \f$(P_e - P_c)/(E_{cv} - E_{iv})\f$ in region 3.
    *
    * Treatments of the known defects (all documented in doc/materials.md):
-   * a sound-speed floor \f$c \ge f_c\sqrt{A/\rho_0}\f$; a linear ramp of the
+   * omega held at 1/2 where it would fall below (the form is singular at
+   * omega = 0); a sound-speed floor \f$c \ge f_c\sqrt{A/\rho_0}\f$; a linear ramp of the
    * cold terms \f$A\mu + B\mu^2\f$ of \f$P_c\f$ to zero between
    * \f$\eta_{cut}\f$ and \f$\eta_{zero}\f$ in the expanded regions 2–3
    * (tension cutoff; SWIFT ramps all of \f$P_c\f$, we keep its thermal
@@ -51,6 +52,9 @@ namespace regolith::eos
   {
   public:
     Tillotson();
+
+    /// See EquationOfStateAdapter and positivity_wave_speed().
+    static constexpr bool sound_speed_bounds_positivity = false;
 
     static std::string
     name()
@@ -136,12 +140,22 @@ namespace regolith::eos
       return isentrope.energy(rho);
     }
 
-    /// omega = 1 + E/(E0 eta^2) >= 1/2 keeps the form regular.
+    /**
+     * The admissible states are those at or above 0 K of temperature():
+     * \f$e \ge e_{iso}(\rho) - c_v T_{ref}\f$ in compression (the
+     * reference isentrope, as for Mie–Grüneisen) and
+     * \f$e \ge -c_v T_{ref}\f$ in expansion. Both pieces are convex in the
+     * sense the positivity limiter needs (\f$\rho e_{min}\f$ convex: the
+     * compression branch has \f$(\rho e_{iso})'' = c^2/\rho\f$; the pieces
+     * meet with equal slope at \f$\rho_0\f$), unlike the singularity bound
+     * \f$-E_0\eta^2/2\f$, whose \f$\rho e\f$ is concave and let the
+     * mean of admissible states leave the set (issue 18).
+     */
     double
     minimum_internal_energy(const double rho) const
     {
-      const double eta = rho / rho0;
-      return -0.5 * E0 * eta * eta;
+      return (rho > rho0 ? cold_energy(rho) : 0.) -
+             specific_heat * reference_temperature;
     }
 
     double sound_speed_floor_fraction = 0.5;    ///< f_c, dimensionless
