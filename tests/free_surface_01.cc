@@ -24,8 +24,9 @@
 //     steel at rest, 1e5 Pa, without tension (as A; with its tension the
 //     smoothed surface needs the heat that balances up to 29 GPa of it), to
 //     2 ms: runs admissibly, mass to round-off, pressure error below 1e6 Pa
-//     (6e-6 of the bulk modulus rho0 c0^2 = 1.6e11 Pa; measured to 1 ms:
-//     1.2e4-2e5 Pa) and speed below 1 m/s (measured 4e-4 to 0.1 m/s).
+//     (6e-6 of the bulk modulus rho0 c0^2 = 1.6e11 Pa; measured 7e3 to
+//     1.1e5 Pa) and speed below 1 m/s (measured 4e-4 to 0.16 m/s).
+// FREE_SURFACE_VALUES=1 in the environment also prints the measured values.
 //  D) A compressed granular CI/CM slab (|y| < 0.5 m, 2600 kg/m^3, 1 GPa,
 //     near its reference isentrope) releasing into 1 kg/m^3 at 1e5 Pa, to
 //     0.5 ms: no inadmissible state, mass to round-off.
