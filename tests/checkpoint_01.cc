@@ -4,9 +4,9 @@
 // Checkpoint/restart continues a run exactly. For 1D (Sod, degree 2, shared
 // triangulation, own cell format), 2D (periodic isentropic vortex, degree
 // 2, a locally refined patch with hanging faces, HDF5 fields) and 3D (a
-// Riemann problem along x, degree 1, VTU fields), with statistics rows, line probes and
-// field outputs falling inside both halves (3D: a Riemann problem with the
-// pressure ratio 2, which unlimited degree 1 keeps admissible at every
+// Riemann problem along x, degree 1, VTU fields), with statistics rows, line
+// probes and field outputs falling inside both halves (3D: a Riemann problem
+// with the pressure ratio 2, which unlimited degree 1 keeps admissible at every
 // point the guard checks; Sod's face traces reach negative energies there,
 // and with a limiter the limiter's active set amplifies the round-off
 // between rank counts beyond the 1e-12 asserted here):
@@ -376,10 +376,14 @@ end
   {
     const std::string suffix = adaptive ? "_adaptive" : "";
     const MPI_Comm    comm   = MPI_COMM_WORLD;
-    const bool        root   = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
-    const std::string straight = "straight_" + std::to_string(dim) + "d" + suffix;
-    const std::string split    = "split_" + std::to_string(dim) + "d" + suffix;
-    auto              run      = [&](const std::string &text) {
+    const bool root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+    const std::string straight =
+      "straight_" + std::to_string(dim) + "d" + suffix;
+    const std::string split = "split_" + std::to_string(dim) + "d" + suffix;
+    if (root) // a clean start: files of an earlier run would be counted
+      for (const auto &directory : {straight, split})
+        std::filesystem::remove_all(directory);
+    auto run = [&](const std::string &text) {
       if (root)
         std::ofstream("case.prm") << text;
       MPI_Barrier(comm);
@@ -394,10 +398,13 @@ end
     for (const auto &name : files)
       same =
         same && contents(straight + "/" + name) == contents(split + "/" + name);
-    const auto [diff, scale] = difference(
-      read_final_solution<dim>(prm_text(dim, straight, 2 * n_half, false, adaptive),
-                               comm),
-      read_final_solution<dim>(prm_text(dim, split, 2 * n_half, false, adaptive), comm));
+    const auto [diff, scale] =
+      difference(read_final_solution<dim>(
+                   prm_text(dim, straight, 2 * n_half, false, adaptive),
+                   comm),
+                 read_final_solution<dim>(
+                   prm_text(dim, split, 2 * n_half, false, adaptive),
+                   comm));
     if (root)
       std::cout << dim << "D" << suffix << ": exit statuses " << status
                 << ", statistics, line probes and field series identical ("
@@ -412,33 +419,38 @@ end
   {
     const std::string suffix = adaptive ? "_adaptive" : "";
     const MPI_Comm    world  = MPI_COMM_WORLD;
-    const bool        root   = dealii::Utilities::MPI::this_mpi_process(world) == 0;
-    const std::string straight = "straight_" + std::to_string(dim) + "d" + suffix;
-    const std::string up       = "one_to_two_" + std::to_string(dim) + "d" + suffix;
-    const std::string down     = "two_to_one_" + std::to_string(dim) + "d" + suffix;
+    const bool root = dealii::Utilities::MPI::this_mpi_process(world) == 0;
+    const std::string straight =
+      "straight_" + std::to_string(dim) + "d" + suffix;
+    const std::string up   = "one_to_two_" + std::to_string(dim) + "d" + suffix;
+    const std::string down = "two_to_one_" + std::to_string(dim) + "d" + suffix;
+    if (root)
+      for (const auto &directory : {up, down})
+        std::filesystem::remove_all(directory);
     if (root)
       run_on<dim>(prm_text(dim, up, n_half, false, adaptive), MPI_COMM_SELF);
     MPI_Barrier(world);
     run_on<dim>(prm_text(dim, up, 2 * n_half, true, adaptive), world);
     run_on<dim>(prm_text(dim, down, n_half, false, adaptive), world);
     if (root)
-      run_on<dim>(prm_text(dim, down, 2 * n_half, true, adaptive), MPI_COMM_SELF);
+      run_on<dim>(prm_text(dim, down, 2 * n_half, true, adaptive),
+                  MPI_COMM_SELF);
     MPI_Barrier(world);
 
-    const auto reference =
-      read_final_solution<dim>(prm_text(dim, straight, 2 * n_half, false, adaptive),
-                               world);
+    const auto reference = read_final_solution<dim>(
+      prm_text(dim, straight, 2 * n_half, false, adaptive),
+      world);
     for (const auto &directory : {up, down})
       {
-        const auto [diff, scale] = difference(
-          reference,
-          read_final_solution<dim>(prm_text(dim, directory, 2 * n_half, false, adaptive),
-                                   world));
+        const auto [diff, scale] =
+          difference(reference,
+                     read_final_solution<dim>(
+                       prm_text(dim, directory, 2 * n_half, false, adaptive),
+                       world));
         const double rows = csv_difference(straight + "/statistics.csv",
                                            directory + "/statistics.csv");
         if (root)
-          std::cout << directory
-                    << ": solution agrees to 1e-12: "
+          std::cout << directory << ": solution agrees to 1e-12: "
                     << (diff >= 0. && diff <= 1e-12 * scale ? "yes" : "no")
                     << ", statistics rows agree to 1e-10: "
                     << (rows >= 0. && rows <= 1e-10 ? "yes" : "no")

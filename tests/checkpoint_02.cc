@@ -130,6 +130,9 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  // A clean start: checkpoints of an earlier run would be listed.
+  for (const std::string directory : {"straight", "killed", "unstable"})
+    fs::remove_all(directory);
 
   // 1.
   std::cout << "straight 20 steps: exit status "

@@ -92,8 +92,9 @@ end
   {
     if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
       std::ofstream("case.prm")
-        << case_text << "subsection Output\n  set Output directory = "
-        << directory << "\nend\n"
+        << case_text
+        << "subsection Output\n  set Output directory = " << directory
+        << "\nend\n"
         << extra;
     MPI_Barrier(MPI_COMM_WORLD);
     return regolith::run_application({"case.prm"});
@@ -105,6 +106,10 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  // A clean start: files of an earlier run would be compared.
+  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    for (const std::string directory : {"straight", "split"})
+      std::filesystem::remove_all(directory);
   int status = run("straight", "");
   status += run("split",
                 "subsection Time stepping\n  set Maximum number of steps = "
@@ -114,15 +119,16 @@ main(int argc, char **argv)
 
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
     return 0;
-  const std::string rows = contents("straight/statistics.csv");
-  bool              same = rows == contents("split/statistics.csv");
+  const std::string rows    = contents("straight/statistics.csv");
+  bool              same    = rows == contents("split/statistics.csv");
   unsigned int      n_files = 1;
   for (const auto &entry : std::filesystem::directory_iterator("straight"))
     {
       const std::string name = entry.path().filename().string();
       if (name.rfind("line_probe_", 0) == 0)
         {
-          same = same && contents("straight/" + name) == contents("split/" + name);
+          same =
+            same && contents("straight/" + name) == contents("split/" + name);
           ++n_files;
         }
     }

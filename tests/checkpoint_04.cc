@@ -12,8 +12,8 @@
 // uninterrupted run's.
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -162,8 +162,8 @@ end
              !error && entry_it != end;
              entry_it.increment(error))
           {
-            const auto &entry = *entry_it;
-            const std::string name = entry.path().filename().string();
+            const auto       &entry = *entry_it;
+            const std::string name  = entry.path().filename().string();
             if (name.find_first_not_of("0123456789") != std::string::npos)
               continue;
             std::ifstream stat(entry.path() / "stat");
@@ -245,12 +245,12 @@ main()
       fs::remove_all(straight);
       wait_for(start(ranks, straight, false));
       fs::remove_all(directory);
-      bool killed = run_and_kill(ranks, directory, false, 100);
-      killed      = run_and_kill(ranks, directory, true, 200) && killed;
+      bool killed      = run_and_kill(ranks, directory, false, 100);
+      killed           = run_and_kill(ranks, directory, true, 200) && killed;
       const int status = wait_for(start(ranks, directory, true));
 
-      bool         same    = contents(straight + "/statistics.csv") ==
-                      contents(directory + "/statistics.csv");
+      bool same = contents(straight + "/statistics.csv") ==
+                  contents(directory + "/statistics.csv");
       unsigned int n_files = 1;
       for (const auto &entry : fs::directory_iterator(straight))
         {

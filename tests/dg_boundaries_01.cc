@@ -113,16 +113,14 @@ namespace
         const auto result =
           run<dim>(case_text(dim, degree, velocity, boundaries));
         const auto &e = result.errors->values;
-        error         = std::max({error,
-                          e[0][2],
-                          e[1][2] / (speed + std::sqrt(1.4)),
-                          e[2][2]});
+        error         = std::max(
+          {error, e[0][2], e[1][2] / (speed + std::sqrt(1.4)), e[2][2]});
       }
     if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
       std::cout << dim << "D " << name << " (" << boundaries
                 << "): relative Linf error over degrees 1-5 "
-                << (error <= 1e-12 ? "<= 1e-12: yes" : "> 1e-12: no, " +
-                                                          std::to_string(error))
+                << (error <= 1e-12 ? "<= 1e-12: yes" :
+                                     "> 1e-12: no, " + std::to_string(error))
                 << std::endl;
   }
 } // namespace
@@ -177,14 +175,17 @@ main(int argc, char **argv)
   // characteristic boundary (measured: 5e-5 of the amplitude); it must be
   // below 1e-3 of the amplitude (a wall would keep all of it).
   {
-    std::string text = case_text(
-      1, 3, "0", open_1d, "(1 + 1e-3*exp(-((x-0.5)/0.05)^2))^(1/1.4)");
-    text = replace_all(text,
+    std::string text = case_text(1,
+                                 3,
+                                 "0",
+                                 open_1d,
+                                 "(1 + 1e-3*exp(-((x-0.5)/0.05)^2))^(1/1.4)");
+    text             = replace_all(text,
                        text_pressure,
                        "    set Pressure = 1 + 1e-3*exp(-((x-0.5)/0.05)^2)\n");
     text = replace_all(text, text_exact, "    set Is exact solution = false\n");
     text = replace_all(text, text_end_time, "  set End time = 1.5\n");
-    const auto pulse = run<1>(text);
+    const auto   pulse = run<1>(text);
     const double reflection =
       std::max(pulse.max_pressure - 1., 1. - pulse.min_pressure) / 1e-3;
     if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)

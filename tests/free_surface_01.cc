@@ -46,9 +46,9 @@ namespace
 
   struct Result
   {
-    bool                  ran = false;
-    drivers::RunResult    result;
-    std::string           error;
+    bool               ran = false;
+    drivers::RunResult result;
+    std::string        error;
   };
 
   template <int dim>
@@ -103,8 +103,8 @@ namespace
            "  end\nend\n"
            "subsection Initial conditions\n  subsection Expressions\n"
            "    set Density = " +
-           density + "\n    set Velocity = 0; 0\n    set Pressure = " +
-           pressure +
+           density +
+           "\n    set Velocity = 0; 0\n    set Pressure = " + pressure +
            "\n    set Is exact solution = " + (at_rest ? "true" : "false") +
            "\n  end\nend\n"
            "subsection Discretization\n  set Polynomial degree = " +
@@ -154,11 +154,11 @@ namespace
     if (pressure_bound > 0.)
       {
         const auto &e = r.result.errors->values;
-        std::cout << ", max |p - p0| < " << pressure_bound << " Pa: "
-                  << (e[2][2] < pressure_bound ? "yes" : "no");
+        std::cout << ", max |p - p0| < " << pressure_bound
+                  << " Pa: " << (e[2][2] < pressure_bound ? "yes" : "no");
         if (speed_bound > 0.)
-          std::cout << ", max |u| < " << speed_bound << " m/s: "
-                    << (e[1][2] < speed_bound ? "yes" : "no");
+          std::cout << ", max |u| < " << speed_bound
+                    << " m/s: " << (e[1][2] < speed_bound ? "yes" : "no");
       }
     if (std::getenv("FREE_SURFACE_VALUES"))
       std::cout << " [mass change " << r.result.mass_change << ", p error "
@@ -182,21 +182,20 @@ main(int argc, char **argv)
     {
       const std::string k = ", degree " + std::to_string(degree);
       report("A granular CI/CM half-space at rest" + k,
-             run<2>(column(tillotson_granular, half_space, "1e5", degree, 2e-3)),
+             run<2>(
+               column(tillotson_granular, half_space, "1e5", degree, 2e-3)),
              1e4,
              10.);
       report("B CI/CM half-space, default tension cutoff" + k,
              run<2>(column(tillotson_default, half_space, "1e5", degree, 2e-3)),
              0.,
              0.);
-      report("C steel block at rest" + k,
-             run<2>(column(steel,
-                           "1 + 7869*(1 - tanh(y/0.05))/2",
-                           "1e5",
-                           degree,
-                           2e-3)),
-             1e6,
-             1.);
+      report(
+        "C steel block at rest" + k,
+        run<2>(
+          column(steel, "1 + 7869*(1 - tanh(y/0.05))/2", "1e5", degree, 2e-3)),
+        1e6,
+        1.);
       report("D compressed CI/CM slab releasing" + k,
              run<2>(column(tillotson_granular,
                            "abs(y) < 0.5 ? 2600 : 1",

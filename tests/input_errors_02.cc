@@ -77,7 +77,7 @@ end
     std::string              file_text; ///< written to case.prm
     std::vector<std::string> arguments; ///< after the file name
     std::string              expected;  ///< must appear in stderr
-    unsigned int             ranks = 1;
+    unsigned int             ranks  = 1;
     int                      status = 1;
     /// Runs before the case (e.g. a valid run that leaves a checkpoint).
     std::vector<std::string> setup_arguments = {};
@@ -132,9 +132,8 @@ end
     std::vector<std::string> entries;
     for (const auto &e : fs::recursive_directory_iterator(directory))
       entries.push_back(e.path().string() + " " +
-                        (e.is_regular_file() ?
-                           std::to_string(e.file_size()) :
-                           std::string("dir")));
+                        (e.is_regular_file() ? std::to_string(e.file_size()) :
+                                               std::string("dir")));
     std::sort(entries.begin(), entries.end());
     std::string text;
     for (const auto &e : entries)
@@ -208,7 +207,10 @@ end
         {"--refinement-study", "1"},
         "--refinement-study");
     add("unknown option", base_1d, {"--fast"}, "unknown option '--fast'");
-    add("two parameter files", base_1d, {"other.prm"}, "give one parameter file");
+    add("two parameter files",
+        base_1d,
+        {"other.prm"},
+        "give one parameter file");
 
     // Values and ranges.
     bad_set("degree out of range",
@@ -216,7 +218,9 @@ end
             "Discretization/Polynomial degree");
     bad_set("dimension 4", "Dimension=4", "Dimension");
     bad_set("unknown driver", "Driver=spectral", "Driver");
-    bad_set("unknown flux", "Discretization/Numerical flux=Roe", "Numerical flux");
+    bad_set("unknown flux",
+            "Discretization/Numerical flux=Roe",
+            "Numerical flux");
     bad_set("unknown scheme", "Time stepping/Scheme=Euler", "Scheme");
     bad_set("Courant number 0",
             "Time stepping/Courant number=0",
@@ -323,7 +327,9 @@ end
     bad_set("ideal gas gamma 1",
             "Material/Equation of state/Ideal gas/Gamma=1",
             "Material/Equation of state/Ideal gas/Gamma");
-    bad_set("unknown EOS", "Material/Equation of state/Model=van der Waals", "Model");
+    bad_set("unknown EOS",
+            "Material/Equation of state/Model=van der Waals",
+            "Model");
     bad_set("unknown Tillotson set",
             "Material/Equation of state/Tillotson/Parameter set=cheese",
             "Parameter set");
@@ -338,7 +344,10 @@ end
 
     // Resumes (after a valid run that leaves a checkpoint in out/).
     const std::vector<std::string> checkpointed = {
-      set, "Checkpointing/Interval=1", set, "Time stepping/Maximum number of steps=2"};
+      set,
+      "Checkpointing/Interval=1",
+      set,
+      "Time stepping/Maximum number of steps=2"};
     bad_set("resume without a checkpoint",
             "Checkpointing/Resume=true",
             "Checkpointing/Resume");
@@ -352,16 +361,14 @@ end
                      1,
                      1,
                      checkpointed});
-    cases.push_back({"resume on another mesh (2 ranks)",
-                     base_2d,
-                     {set,
-                      "Checkpointing/Resume=true",
-                      set,
-                      "Geometry/Box/Subdivisions=2"},
-                     "checkpoint",
-                     2,
-                     1,
-                     checkpointed});
+    cases.push_back(
+      {"resume on another mesh (2 ranks)",
+       base_2d,
+       {set, "Checkpointing/Resume=true", set, "Geometry/Box/Subdivisions=2"},
+       "checkpoint",
+       2,
+       1,
+       checkpointed});
     // Runs that turn unphysical in their last step.
     for (const unsigned int ranks : {1u, 2u})
       cases.push_back({"Courant number 50, one step",
@@ -401,7 +408,9 @@ main()
       if (!c.arguments.empty() && c.arguments[0] == "--no-file")
         arguments = {"no_such_file.prm"};
       else
-        arguments.insert(arguments.end(), c.arguments.begin(), c.arguments.end());
+        arguments.insert(arguments.end(),
+                         c.arguments.begin(),
+                         c.arguments.end());
       if (c.name == "two parameter files")
         std::ofstream("other.prm") << c.file_text;
 
@@ -422,7 +431,8 @@ main()
           ::flock(lock, LOCK_EX | LOCK_NB);
         }
       const std::string before = listing("out") + listing("locked");
-      const int status = run(command(c, arguments) + " > stdout.txt 2> stderr.txt");
+      const int         status =
+        run(command(c, arguments) + " > stdout.txt 2> stderr.txt");
       if (lock >= 0)
         ::close(lock);
       const std::string after   = listing("out") + listing("locked");
@@ -432,14 +442,13 @@ main()
       const bool named        = message.find(c.expected) != std::string::npos;
       // Bad input writes nothing; an unphysical run its last good state.
       const bool nothing =
-        c.status == 1 ?
-          after == before :
-          fs::is_directory("out/checkpoints/checkpoint_00000000");
+        c.status == 1 ? after == before :
+                        fs::is_directory("out/checkpoints/checkpoint_00000000");
       n_correct += right_status && named && nothing;
       std::cout << i + 1 << " " << c.name << " (" << c.ranks << " rank"
                 << (c.ranks > 1 ? "s" : "") << "): exit " << status
-                << (status == 124 ? " (time limit)" : "")
-                << ", names '" << c.expected << "': " << (named ? "yes" : "no")
+                << (status == 124 ? " (time limit)" : "") << ", names '"
+                << c.expected << "': " << (named ? "yes" : "no")
                 << (c.status == 1 ? ", nothing written: " :
                                     ", last good state written: ")
                 << (nothing ? "yes" : "no") << std::endl;

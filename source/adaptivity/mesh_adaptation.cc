@@ -65,8 +65,8 @@ namespace regolith::adaptivity
                           dg::VectorType                           &solution)
     {
       using namespace dealii;
-      const MPI_Comm                comm = tria.get_communicator();
-      const hp::FECollection<dim>   fe   = dof_handler.get_fe_collection();
+      const MPI_Comm              comm = tria.get_communicator();
+      const hp::FECollection<dim> fe   = dof_handler.get_fe_collection();
 
       // No cell weights: every cell costs the same (one degree, one
       // system), and p4est's unweighted partition is also what a resumed
@@ -137,7 +137,7 @@ namespace regolith::adaptivity
         solution.reinit(dof_handler.locally_owned_dofs(),
                         DoFTools::extract_locally_relevant_dofs(dof_handler),
                         comm);
-    transfer.interpolate(solution);
+        transfer.interpolate(solution);
       }
   }
 

@@ -203,8 +203,8 @@ namespace
                  const std::string &message,
                  MPI_Comm           error_comm)
   {
-    const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(
-      MPI_COMM_WORLD);
+    const unsigned int rank =
+      dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
     if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) == 1)
       {
         std::cerr << message << std::endl;
@@ -276,7 +276,7 @@ regolith::run_application(const std::vector<std::string> &arguments)
       unsigned int             study_levels     = 0;
       bool                     print_parameters = false;
       const unsigned int       argc             = arguments.size();
-      const auto               option_argument  = [&](unsigned int &i,
+      const auto               option_argument  = [&](unsigned int      &i,
                                        const std::string &what) {
         if (i + 1 >= argc)
           throw InputError("option " + arguments[i] +

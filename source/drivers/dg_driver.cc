@@ -228,8 +228,8 @@ namespace regolith::drivers
                                       degree,
                                       comm,
                                       write_files);
-    MappingQ1<dim>                                    mapping;
-    FESystem<dim>                                     fe(FE_DGQ<dim>(degree), dim + 2);
+    MappingQ1<dim>        mapping;
+    FESystem<dim>         fe(FE_DGQ<dim>(degree), dim + 2);
     std::unique_ptr<parallel::TriangulationBase<dim>> tria;
     DoFHandler<dim>                                   dof_handler;
 
@@ -353,7 +353,8 @@ namespace regolith::drivers
     // The state the first step starts from must be admissible before
     // anything is written; later states are checked after every step.
     dg::AdmissibilityReport<dim> admissible;
-    double dt = op->compute_time_step(solution, run_settings.courant, admissible);
+    double                       dt =
+      op->compute_time_step(solution, run_settings.courant, admissible);
     const auto all_admissible = [&]() {
       return Utilities::MPI::min(admissible.admissible ? 1 : 0, comm) == 1 &&
              dt > 0.;
@@ -510,9 +511,8 @@ namespace regolith::drivers
             integrator.perform_time_step(*op, time, taken_dt, solution);
             stepping_timer.stop();
             dof_steps += dof_handler.n_dofs();
-            dt = op->compute_time_step(solution,
-                                       run_settings.courant,
-                                       admissible);
+            dt =
+              op->compute_time_step(solution, run_settings.courant, admissible);
             if (all_admissible())
               break;
             if (retry == run_settings.max_step_retries)
@@ -562,7 +562,8 @@ namespace regolith::drivers
               if (!all_admissible())
                 throw UnphysicalStateError(
                   "After the mesh adaptation of step " + std::to_string(step) +
-                  ": " + describe_inadmissible_state(admissible, comm, step, time));
+                  ": " +
+                  describe_inadmissible_state(admissible, comm, step, time));
             }
         // After a checkpoint, an adaptive 2D/3D run goes on from the mesh
         // it wrote, rebuilt as a resumed run rebuilds it: deal.II numbers a
@@ -575,10 +576,15 @@ namespace regolith::drivers
           {
             io::CheckpointSettings again = checkpointing;
             again.resume                 = true;
-            const io::Checkpointer<dim> checkpoint(
-              again, directory, box, problem.periodic, degree, comm, false);
-            dg::VectorType loaded;
-            auto           loaded_tria = load_checkpoint(checkpoint, loaded);
+            const io::Checkpointer<dim> checkpoint(again,
+                                                   directory,
+                                                   box,
+                                                   problem.periodic,
+                                                   degree,
+                                                   comm,
+                                                   false);
+            dg::VectorType              loaded;
+            auto loaded_tria = load_checkpoint(checkpoint, loaded);
             op->reinit(mapping, dof_handler);
             op->initialize_vector(solution);
             solution.copy_locally_owned_data_from(loaded);

@@ -2,9 +2,9 @@
 // SPDX-FileCopyrightText: 2026 the regolith authors
 #include <deal.II/base/utilities.h>
 
-#include <regolith/io/output_directory.h>
 #include <regolith/base/exceptions.h>
 #include <regolith/drivers/material_point.h>
+#include <regolith/io/output_directory.h>
 #include <regolith/material/load_paths.h>
 #include <regolith/material/material.h>
 

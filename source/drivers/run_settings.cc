@@ -16,9 +16,9 @@ namespace regolith::drivers
   RunSettings::parse_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Time stepping");
-    courant   = prm.get_double("Courant number");
-    end_time  = prm.get_double("End time");
-    max_steps = prm.get_integer("Maximum number of steps");
+    courant          = prm.get_double("Courant number");
+    end_time         = prm.get_double("End time");
+    max_steps        = prm.get_integer("Maximum number of steps");
     max_step_retries = prm.get_integer("Step retries");
     check_input(courant > 0., "Time stepping/Courant number", "must be > 0");
     check_input(end_time > 0., "Time stepping/End time", "must be > 0");

@@ -125,9 +125,9 @@ namespace regolith::eos
     const double d_omega = clamped ? 0. : 1.;
 
     // Compressed/cold form and its derivatives (PHYSICS_NOTES §1).
-    double Pc   = (a + b / omega) * rho * E + A * mu + B * mu * mu;
-    double Pc_E = rho * (a + b / omega - d_omega * b * (omega - 1.) /
-                                           (omega * omega));
+    double Pc = (a + b / omega) * rho * E + A * mu + B * mu * mu;
+    double Pc_E =
+      rho * (a + b / omega - d_omega * b * (omega - 1.) / (omega * omega));
     double Pc_rho = (a + b / omega) * E +
                     d_omega * 2. * b * E * (omega - 1.) / (omega * omega) +
                     (A + 2. * B * mu) / rho0;
@@ -160,8 +160,8 @@ namespace regolith::eos
         const double Y  = std::exp(-beta * z);
         const double Pe = a * rho * E + (b * rho * E / omega + A * mu * Y) * X;
         const double Pe_E =
-          a * rho + X * b * rho *
-                      (1. / omega - d_omega * (omega - 1.) / (omega * omega));
+          a * rho +
+          X * b * rho * (1. / omega - d_omega * (omega - 1.) / (omega * omega));
         const double Pe_rho =
           a * E +
           X * (b * E *

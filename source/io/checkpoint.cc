@@ -493,7 +493,11 @@ namespace regolith::io
                   typename Triangulation<dim>::cell_iterator>>
                   pairs;
                 GridTools::collect_periodic_faces(
-                  static_cast<Triangulation<dim> &>(*tria), 0, 1, 0, pairs);
+                  static_cast<Triangulation<dim> &>(*tria),
+                  0,
+                  1,
+                  0,
+                  pairs);
                 tria->add_periodicity(pairs);
               }
           }

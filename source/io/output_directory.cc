@@ -70,18 +70,14 @@ namespace regolith::io
         if (error.empty())
           {
             const std::string lock = path + "/" + lock_name;
-            lock_fd                = ::open(lock.c_str(),
-                             O_RDWR | O_CREAT | O_CLOEXEC,
-                             0644);
+            lock_fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
             if (lock_fd < 0)
-              error = "cannot write to '" + path +
-                      "': " + std::strerror(errno);
+              error = "cannot write to '" + path + "': " + std::strerror(errno);
             else if (::flock(lock_fd, LOCK_EX | LOCK_NB) != 0)
               {
                 char      owner[64] = {};
                 const int n = ::pread(lock_fd, owner, sizeof(owner) - 1, 0);
-                error = "'" + path +
-                        "' is in use by another regolith run" +
+                error = "'" + path + "' is in use by another regolith run" +
                         (n > 0 ? " (pid " + std::string(owner, n) + ")" : "") +
                         "; wait for it to finish or choose another directory";
                 ::close(lock_fd);
@@ -93,8 +89,8 @@ namespace regolith::io
                 if (::ftruncate(lock_fd, 0) != 0 ||
                     ::pwrite(lock_fd, pid.data(), pid.size(), 0) !=
                       static_cast<ssize_t>(pid.size()))
-                  error = "cannot write to '" + path +
-                          "': " + std::strerror(errno);
+                  error =
+                    "cannot write to '" + path + "': " + std::strerror(errno);
               }
           }
       }

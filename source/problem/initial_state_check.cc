@@ -17,13 +17,13 @@ namespace regolith::problem
   template <int dim>
   void
   check_initial_state(
-    const PrimitiveSolution<dim>                            &solution,
-    const eos::EquationOfState                              &eos,
-    const dealii::Mapping<dim>                              &mapping,
-    const dealii::Triangulation<dim>                        &tria,
-    const unsigned int                                       degree,
+    const PrimitiveSolution<dim>                          &solution,
+    const eos::EquationOfState                            &eos,
+    const dealii::Mapping<dim>                            &mapping,
+    const dealii::Triangulation<dim>                      &tria,
+    const unsigned int                                     degree,
     const std::function<std::string(const std::string &)> &entry_of,
-    MPI_Comm                                                 comm)
+    MPI_Comm                                               comm)
   {
     using namespace dealii;
     const FE_Nothing<dim> fe;
@@ -47,7 +47,8 @@ namespace regolith::problem
                   {
                     entry = "Density";
                     std::snprintf(text, sizeof(text), "%g", s.density);
-                    what = std::string("density ") + text + " kg/m^3 (must be > 0)";
+                    what =
+                      std::string("density ") + text + " kg/m^3 (must be > 0)";
                   }
                 else if (!std::isfinite(s.velocity.norm()))
                   {
@@ -55,8 +56,9 @@ namespace regolith::problem
                     what  = "a velocity that is not a finite number";
                   }
                 else if (!std::isfinite(s.pressure) ||
-                         !eos.is_admissible(
-                           s.density, eos.internal_energy(s.density, s.pressure)))
+                         !eos.is_admissible(s.density,
+                                            eos.internal_energy(s.density,
+                                                                s.pressure)))
                   {
                     entry = "Pressure";
                     std::snprintf(text,
@@ -81,9 +83,10 @@ namespace regolith::problem
                               coordinates[0],
                               coordinates[1],
                               coordinates[2]);
-                problem = "Parameter <" + entry_of(entry) +
-                          ">: the initial state is inadmissible at x = " +
-                          where + ": " + what;
+                problem =
+                  "Parameter <" + entry_of(entry) +
+                  ">: the initial state is inadmissible at x = " + where +
+                  ": " + what;
                 break;
               }
           }

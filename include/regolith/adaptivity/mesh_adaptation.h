@@ -34,11 +34,11 @@ namespace regolith::adaptivity
    * restriction (L2 projection), both conservative; the operator is then
    * set up again and limited, since a transferred solution keeps each
    * cell's mean but not necessarily positivity at the nodes. In 2D/3D
-   * p4est repartitions by cell count (every cell costs the same); in 1D the mesh is a shared
-   * triangulation known on every rank, so every rank sets the same flags
-   * from the indicators of all cells and transfers the full solution. The flags
-   * depend on each cell's indicator only (or on global sorting), so the mesh
-   * does not depend on the number of ranks.
+   * p4est repartitions by cell count (every cell costs the same); in 1D the
+   * mesh is a shared triangulation known on every rank, so every rank sets the
+   * same flags from the indicators of all cells and transfers the full
+   * solution. The flags depend on each cell's indicator only (or on global
+   * sorting), so the mesh does not depend on the number of ranks.
    */
   /**
    * Repartitions a p4est mesh (p4est's partition for coarsening, as after an
@@ -52,8 +52,8 @@ namespace regolith::adaptivity
   template <int dim>
   void
   repartition_with_transfer(dealii::parallel::TriangulationBase<dim> &tria,
-                            dealii::DoFHandler<dim>                  &dof_handler,
-                            dg::VectorType                           &solution);
+                            dealii::DoFHandler<dim> &dof_handler,
+                            dg::VectorType          &solution);
 
 
   template <int dim>

@@ -204,7 +204,7 @@ namespace regolith::dg
           {
             if (!good_mean[v])
               continue;
-            const double *wm = w_mean[v];
+            const double *wm    = w_mean[v];
             auto          point = [&](const unsigned int i, double *w) {
               for (unsigned int c = 0; c < n_components; ++c)
                 w[c] = values_p[c * n_p + i][v];
@@ -322,10 +322,10 @@ namespace regolith::dg
                 neighbor_cells.push_back(local(neighbor));
               else
                 for (unsigned int c = 0; c < cell->face(f)->n_children(); ++c)
-                  neighbor_cells.push_back(local(
-                    cell->at_boundary(f) ?
-                      cell->periodic_neighbor_child_on_subface(f, c) :
-                      cell->neighbor_child_on_subface(f, c)));
+                  neighbor_cells.push_back(
+                    local(cell->at_boundary(f) ?
+                            cell->periodic_neighbor_child_on_subface(f, c) :
+                            cell->neighbor_child_on_subface(f, c)));
             }
         }
     neighbor_offsets.back() = neighbor_cells.size();

@@ -302,7 +302,7 @@ namespace regolith::dg
     mutable dealii::AlignedVector<Number>      rho_p, e_p;
     mutable dealii::AlignedVector<Number>      cell_rate;
     mutable dealii::AlignedVector<dealii::Tensor<1, dim, Number>> velocities;
-    mutable dealii::Vector<double> boundary_value;
+    mutable dealii::Vector<double>        boundary_value;
     mutable dealii::AlignedVector<Number> e_ghost_roundtrip;
 
     // Far-field states of outflow boundaries, primitive, per point of each
@@ -310,16 +310,15 @@ namespace regolith::dg
     // cell-centric stages); the offset tables give a face's first point or
     // invalid_far_field.
     static constexpr unsigned int invalid_far_field = ~0u;
-    dealii::AlignedVector<Number>                         far_rho, far_p;
+    dealii::AlignedVector<Number> far_rho, far_p;
     dealii::AlignedVector<dealii::Tensor<1, dim, Number>> far_u;
     std::vector<unsigned int> far_field_of_face, far_field_of_cell_face;
 
     // The points where admissibility is enforced and checked, with scratch
     // for their values (components one after the other) and closure.
-    PositivityPoints<dim, k>                              positivity_points;
-    mutable dealii::AlignedVector<Number>                 point_values;
-    mutable dealii::AlignedVector<Number>                 point_rho, point_e,
-      point_p, point_c;
+    PositivityPoints<dim, k>              positivity_points;
+    mutable dealii::AlignedVector<Number> point_values;
+    mutable dealii::AlignedVector<Number> point_rho, point_e, point_p, point_c;
     mutable dealii::AlignedVector<dealii::Tensor<1, dim, Number>> point_u;
 
     // Limiter data (dg_limiter.templates.h): the inverse Vandermonde matrix
@@ -442,9 +441,9 @@ namespace regolith::dg
       const unsigned int   first = far_rho.size();
       for (unsigned int q = 0; q < phi.n_q_points; ++q)
         {
-          const auto                 x = phi.quadrature_point(q);
-          Number                     rho_q, p_q;
-          Tensor<1, dim, Number>     u_q;
+          const auto             x = phi.quadrature_point(q);
+          Number                 rho_q, p_q;
+          Tensor<1, dim, Number> u_q;
           for (unsigned int v = 0; v < Number::size(); ++v)
             {
               Point<dim> point;
@@ -458,8 +457,9 @@ namespace regolith::dg
                   kinetic += u_q[d][v] * u_q[d][v];
                 }
               rho_q[v] = w[State::density];
-              p_q[v]   = settings.eos->pressure(
-                w[0], w[State::energy] / w[0] - 0.5 * kinetic);
+              p_q[v] =
+                settings.eos->pressure(w[0],
+                                       w[State::energy] / w[0] - 0.5 * kinetic);
             }
           far_rho.push_back(rho_q);
           far_p.push_back(p_q);
@@ -483,7 +483,8 @@ namespace regolith::dg
       for (unsigned int cell = 0; cell < matrix_free.n_cell_batches(); ++cell)
         for (unsigned int f = 0; f < 2 * dim; ++f)
           {
-            const auto id = matrix_free.get_faces_by_cells_boundary_id(cell, f)[0];
+            const auto id =
+              matrix_free.get_faces_by_cells_boundary_id(cell, f)[0];
             if (id == numbers::internal_face_boundary_id ||
                 settings.boundaries.type(id) != BoundaryType::outflow)
               continue;
@@ -685,10 +686,16 @@ namespace regolith::dg
                                            e_p.data(),
                                            p_p.data(),
                                            c_p.data());
-    settings.eos->positivity_wave_speed(
-      n_q, rho.data(), e.data(), p_m.data(), c_m.data());
-    settings.eos->positivity_wave_speed(
-      n_q, rho_p.data(), e_p.data(), p_p.data(), c_p.data());
+    settings.eos->positivity_wave_speed(n_q,
+                                        rho.data(),
+                                        e.data(),
+                                        p_m.data(),
+                                        c_m.data());
+    settings.eos->positivity_wave_speed(n_q,
+                                        rho_p.data(),
+                                        e_p.data(),
+                                        p_p.data(),
+                                        c_p.data());
     for (unsigned int q = 0; q < n_q; ++q)
       submit(q,
              physics::numerical_flux<dim>(settings.flux,
@@ -733,11 +740,17 @@ namespace regolith::dg
                                      phi.quadrature_point(q));
     // The wave-speed bounds of both sides; evaluate_closure() overwrites
     // rho and e with the exterior's.
-    settings.eos->positivity_wave_speed(
-      n_q, rho.data(), e.data(), p_m.data(), c_m.data());
+    settings.eos->positivity_wave_speed(n_q,
+                                        rho.data(),
+                                        e.data(),
+                                        p_m.data(),
+                                        c_m.data());
     evaluate_closure(n_q, values_p.data(), p_p.data(), c_p.data());
-    settings.eos->positivity_wave_speed(
-      n_q, rho.data(), e.data(), p_p.data(), c_p.data());
+    settings.eos->positivity_wave_speed(n_q,
+                                        rho.data(),
+                                        e.data(),
+                                        p_p.data(),
+                                        c_p.data());
     for (unsigned int q = 0; q < n_q; ++q)
       submit(q,
              physics::numerical_flux<dim>(settings.flux,
@@ -887,13 +900,13 @@ namespace regolith::dg
       {
         phi.reinit(face);
         phi.gather_evaluate(src, dealii::EvaluationFlags::values);
-        boundary_face_fluxes(phi,
-                             matrix_free.get_boundary_id(face),
-                             far_field_of_face[face -
-                                               matrix_free.n_inner_face_batches()],
-                             [&](const unsigned int q, const StateTensor &f) {
-                               phi.submit_value(-f, q);
-                             });
+        boundary_face_fluxes(
+          phi,
+          matrix_free.get_boundary_id(face),
+          far_field_of_face[face - matrix_free.n_inner_face_batches()],
+          [&](const unsigned int q, const StateTensor &f) {
+            phi.submit_value(-f, q);
+          });
         phi.integrate_scatter(dealii::EvaluationFlags::values, dst);
       }
   }
@@ -966,7 +979,7 @@ namespace regolith::dg
                                         const double              courant,
                                         AdmissibilityReport<dim> &report) const
   {
-    using Points           = PositivityPoints<dim, k>;
+    using Points               = PositivityPoints<dim, k>;
     constexpr unsigned int n_p = Points::n_points;
     CellEvaluation         phi(matrix_free);
     double                 max_rate = 0.;
@@ -1035,8 +1048,8 @@ namespace regolith::dg
                   std::isfinite(rate[v]);
                 if (!good && report.admissible)
                   {
-                    report.admissible = false;
-                    report.position   = point_location(cell, v, q);
+                    report.admissible      = false;
+                    report.position        = point_location(cell, v, q);
                     report.density         = density;
                     report.internal_energy = energy;
                   }
@@ -1065,9 +1078,9 @@ namespace regolith::dg
                                      const unsigned int point) const
   {
     // The unit-cell coordinates of the point, then the cell's mapping.
-    using Points                 = PositivityPoints<dim, k>;
-    const dealii::FE_DGQ<1>      fe(k);
-    const dealii::QGauss<1>      gauss(Points::n_gauss_1d);
+    using Points = PositivityPoints<dim, k>;
+    const dealii::FE_DGQ<1>        fe(k);
+    const dealii::QGauss<1>        gauss(Points::n_gauss_1d);
     const dealii::QGaussLobatto<1> lobatto(Points::n_lobatto_1d);
     std::array<const dealii::Quadrature<1> *, dim> rule;
     dealii::Quadrature<1> nodes(fe.get_unit_support_points());
@@ -1092,8 +1105,9 @@ namespace regolith::dg
       }
     const auto cell_iterator = matrix_free.get_cell_iterator(cell, lane);
     return matrix_free.get_mapping_info()
-             .mapping_collection->operator[](0)
-             .transform_unit_to_real_cell(cell_iterator, unit);
+      .mapping_collection->
+      operator[](0)
+      .transform_unit_to_real_cell(cell_iterator, unit);
   }
 
 

@@ -19,7 +19,7 @@ namespace regolith::dg
    */
   template <int dim>
   void
-  distribute_dofs(dealii::DoFHandler<dim>           &dof_handler,
+  distribute_dofs(dealii::DoFHandler<dim>          &dof_handler,
                   const dealii::FiniteElement<dim> &fe)
   {
     dof_handler.distribute_dofs(fe);

@@ -36,29 +36,31 @@ namespace regolith::dg
   class PositivityPoints
   {
   public:
-    static constexpr unsigned int n_nodes_1d     = k + 1;
-    static constexpr unsigned int n_gauss_1d     = k + 2;
-    static constexpr unsigned int n_lobatto_1d   = (k + 4) / 2;
-    static constexpr unsigned int n_nodes        = dealii::Utilities::pow(n_nodes_1d, dim);
-    static constexpr unsigned int n_gauss        = dealii::Utilities::pow(n_gauss_1d, dim);
-    static constexpr unsigned int n_mixed        = n_lobatto_1d * dealii::Utilities::pow(n_gauss_1d, dim - 1);
-    static constexpr unsigned int n_points       = n_nodes + n_gauss + dim * n_mixed;
+    static constexpr unsigned int n_nodes_1d   = k + 1;
+    static constexpr unsigned int n_gauss_1d   = k + 2;
+    static constexpr unsigned int n_lobatto_1d = (k + 4) / 2;
+    static constexpr unsigned int n_nodes =
+      dealii::Utilities::pow(n_nodes_1d, dim);
+    static constexpr unsigned int n_gauss =
+      dealii::Utilities::pow(n_gauss_1d, dim);
+    static constexpr unsigned int n_mixed =
+      n_lobatto_1d * dealii::Utilities::pow(n_gauss_1d, dim - 1);
+    static constexpr unsigned int n_points = n_nodes + n_gauss + dim * n_mixed;
     /// The smallest Gauss–Lobatto weight on [0, 1].
     static constexpr double smallest_lobatto_weight =
       1. / (n_lobatto_1d * (n_lobatto_1d - 1.));
 
     PositivityPoints()
     {
-      const dealii::FE_DGQ<1>     fe(k);
-      const dealii::QGauss<1>     gauss(n_gauss_1d);
+      const dealii::FE_DGQ<1>        fe(k);
+      const dealii::QGauss<1>        gauss(n_gauss_1d);
       const dealii::QGaussLobatto<1> lobatto(n_lobatto_1d);
       for (unsigned int q = 0; q < n_gauss_1d; ++q)
         for (unsigned int i = 0; i < n_nodes_1d; ++i)
           to_gauss[q * n_nodes_1d + i] = fe.shape_value(i, gauss.point(q));
       for (unsigned int q = 0; q < n_lobatto_1d; ++q)
         for (unsigned int i = 0; i < n_nodes_1d; ++i)
-          to_lobatto[q * n_nodes_1d + i] =
-            fe.shape_value(i, lobatto.point(q));
+          to_lobatto[q * n_nodes_1d + i] = fe.shape_value(i, lobatto.point(q));
     }
 
     /**
@@ -90,10 +92,11 @@ namespace regolith::dg
               const Number *source = in;
               for (unsigned int d = 0; d < dim; ++d)
                 {
-                  const bool    lobatto = static_cast<int>(d) == set;
-                  Number       *target  = d + 1 == dim ? out :
-                                          (d % 2 == 0 ? scratch_a.data() :
-                                                        scratch_b.data());
+                  const bool lobatto = static_cast<int>(d) == set;
+                  Number    *target =
+                    d + 1 == dim ?
+                         out :
+                         (d % 2 == 0 ? scratch_a.data() : scratch_b.data());
                   contract(lobatto ? to_lobatto.data() : to_gauss.data(),
                            lobatto ? n_lobatto_1d : n_gauss_1d,
                            d,

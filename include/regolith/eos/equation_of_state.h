@@ -87,13 +87,13 @@ namespace regolith::eos
      * \f$\lambda\f$ for which the Lax–Friedrichs states
      * \f$w \pm F(w)/\lambda\f$ keep \f$\rho e - \rho e_{min} \ge 0\f$ when
      * \f$\lambda \ge |u| +\f$ that speed: one line of algebra gives
-     * \f$\rho' e' = (1 - u/\lambda)\rho e - p^2/(2\rho\lambda^2(1 - u/\lambda))\f$
-     * for any EOS (Zhang & Shu 2010, §2.3, there for an ideal gas), exact
-     * for a constant \f$e_{min}\f$. For the ideal gas the sound speed is
-     * always larger (\f$c^2 = \gamma(\gamma-1)e \ge (\gamma-1)^2e/2\f$,
-     * so it does nothing here); for a stiffened gas only while
-     * \f$p > -0.62\pi\f$ (\f$\gamma = 4.4\f$), and for solids not near the
-     * cold curve, where p is large and e small.
+     * \f$\rho' e' = (1 - u/\lambda)\rho e - p^2/(2\rho\lambda^2(1 -
+     * u/\lambda))\f$ for any EOS (Zhang & Shu 2010, §2.3, there for an ideal
+     * gas), exact for a constant \f$e_{min}\f$. For the ideal gas the sound
+     * speed is always larger (\f$c^2 = \gamma(\gamma-1)e \ge
+     * (\gamma-1)^2e/2\f$, so it does nothing here); for a stiffened gas only
+     * while \f$p > -0.62\pi\f$ (\f$\gamma = 4.4\f$), and for solids not near
+     * the cold curve, where p is large and e small.
      */
     virtual void
     positivity_wave_speed(unsigned int            n,
@@ -301,8 +301,9 @@ namespace regolith::eos
                  const double c) const
     {
       const double margin = e - Model::minimum_internal_energy(rho);
-      return margin > 0. ? std::max(c, std::abs(p) / (rho * std::sqrt(2. * margin))) :
-                           c;
+      return margin > 0. ?
+               std::max(c, std::abs(p) / (rho * std::sqrt(2. * margin))) :
+               c;
     }
   };
 } // namespace regolith::eos

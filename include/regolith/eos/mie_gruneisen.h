@@ -27,8 +27,8 @@ namespace regolith::eos
    * (PHYSICS_NOTES §2): \f$\eta_c = 1 - \rho_0/\rho\f$,
    * \f$P_H = \rho_0 c_0^2\eta_c/(1 - s\eta_c)^2\f$ (compression) or
    * \f$P_H = \rho_0 c_0^2\eta_c\f$ (tension branch, \f$\eta_c < 0\f$),
-   * \f$e_H = P_H\eta_c/(2\rho_0)\f$, \f$P = P_H + \Gamma_0\rho_0(e - e_H)\f$ in compression,
-   * with \f$\Gamma\rho = \Gamma_0\rho_0\f$ in compression and
+   * \f$e_H = P_H\eta_c/(2\rho_0)\f$, \f$P = P_H + \Gamma_0\rho_0(e - e_H)\f$ in
+   * compression, with \f$\Gamma\rho = \Gamma_0\rho_0\f$ in compression and
    * \f$\Gamma = \Gamma_0\f$ in expansion, where the reference curve is
    * \f$P_r = r P_H\f$, \f$r\f$ ramping linearly from 1 at
    * \f$\rho/\rho_0 = \eta_{cut}\f$ to 0 at \f$\eta_{zero}\f$ (a tension
@@ -104,8 +104,7 @@ namespace regolith::eos
       // cohesive energy stays bound when the tension is cut), and Gamma =
       // Gamma0 (not Gamma rho = Gamma0 rho0), so that a tenuous phase is a
       // gas, p = Gamma0 rho (e - e_r).
-      double Pr = PH, Pr_rho = PH_eta * deta, er = eH,
-             er_rho = eH_eta * deta;
+      double Pr = PH, Pr_rho = PH_eta * deta, er = eH, er_rho = eH_eta * deta;
       if (rho < rho0)
         {
           const double eta = rho / rho0;
@@ -181,8 +180,8 @@ namespace regolith::eos
       return cold_energy(rho) - specific_heat * reference_temperature;
     }
 
-    double specific_heat         = 449.; ///< J/(kg K) (iron, SWIFT)
-    double reference_temperature = 300.; ///< K at e = 0, rho = rho0
+    double specific_heat         = 449.;   ///< J/(kg K) (iron, SWIFT)
+    double reference_temperature = 300.;   ///< K at e = 0, rho = rho0
     double tension_cutoff_start  = 0.85;   ///< eta_cut; 0 disables
     double tension_cutoff_zero   = 0.80;   ///< eta_zero < eta_cut
     double minimum_pressure      = -1e300; ///< P_min, Pa
@@ -209,9 +208,9 @@ namespace regolith::eos
     /**
      * The energy of the reference curve in expansion (eta < 1):
      * \f$e_r = \int_{\rho_0}^{\rho} P_r/\rho^2\,d\rho\f$ with
-     * \f$P_r = r(\eta)\rho_0c_0^2(1 - 1/\eta)\f$: \f$(k/\rho_0)(1/\eta - 1)^2/2\f$
-     * above eta_cut, plus the integral of the ramp (closed form) down to
-     * eta_zero, and constant below.
+     * \f$P_r = r(\eta)\rho_0c_0^2(1 - 1/\eta)\f$: \f$(k/\rho_0)(1/\eta -
+     * 1)^2/2\f$ above eta_cut, plus the integral of the ramp (closed form) down
+     * to eta_zero, and constant below.
      */
     double
     reference_energy(const double eta) const

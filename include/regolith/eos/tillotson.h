@@ -42,8 +42,8 @@ namespace regolith::eos
    *
    * Treatments of the known defects (all documented in doc/materials.md):
    * omega held at 1/2 where it would fall below (the form is singular at
-   * omega = 0); a sound-speed floor \f$c \ge f_c\sqrt{A/\rho_0}\f$; a linear ramp of the
-   * cold terms \f$A\mu + B\mu^2\f$ of \f$P_c\f$ to zero between
+   * omega = 0); a sound-speed floor \f$c \ge f_c\sqrt{A/\rho_0}\f$; a linear
+   * ramp of the cold terms \f$A\mu + B\mu^2\f$ of \f$P_c\f$ to zero between
    * \f$\eta_{cut}\f$ and \f$\eta_{zero}\f$ in the expanded regions 2–3
    * (tension cutoff; SWIFT ramps all of \f$P_c\f$, we keep its thermal
    * part); an optional pressure floor \f$P \ge P_{min}\f$.

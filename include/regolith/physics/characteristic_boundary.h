@@ -42,10 +42,10 @@ namespace regolith::physics
     using dealii::SIMDComparison;
     const Number zero(0.), one(1.);
 
-    const Number                         u_n = u * normal;
-    const Number                         d_p = p_r - p;
-    const dealii::Tensor<1, dim, Number> d_u = u_r - u;
-    const Number                         d_u_n = d_u * normal;
+    const Number                         u_n       = u * normal;
+    const Number                         d_p       = p_r - p;
+    const dealii::Tensor<1, dim, Number> d_u       = u_r - u;
+    const Number                         d_u_n     = d_u * normal;
     const Number                         impedance = rho * c;
     const Number                         inv_c2    = one / (c * c);
 
@@ -64,6 +64,6 @@ namespace regolith::physics
     p_g                     = p + acoustic_p;
     rho_g = rho + acoustic_p * inv_c2 + slow * ((rho_r - rho) - d_p * inv_c2);
     const Number d_u_n_g = Number(0.5) * (plus - minus) / impedance;
-    u_g = u + d_u_n_g * normal + slow * (d_u - d_u_n * normal);
+    u_g                  = u + d_u_n_g * normal + slow * (d_u - d_u_n * normal);
   }
 } // namespace regolith::physics

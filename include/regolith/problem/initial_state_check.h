@@ -27,11 +27,11 @@ namespace regolith::problem
   template <int dim>
   void
   check_initial_state(
-    const PrimitiveSolution<dim>                            &solution,
-    const eos::EquationOfState                              &eos,
-    const dealii::Mapping<dim>                              &mapping,
-    const dealii::Triangulation<dim>                        &tria,
-    unsigned int                                             degree,
+    const PrimitiveSolution<dim>                          &solution,
+    const eos::EquationOfState                            &eos,
+    const dealii::Mapping<dim>                            &mapping,
+    const dealii::Triangulation<dim>                      &tria,
+    unsigned int                                           degree,
     const std::function<std::string(const std::string &)> &entry_of,
-    MPI_Comm                                                 comm);
+    MPI_Comm                                               comm);
 } // namespace regolith::problem
