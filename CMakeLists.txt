@@ -14,6 +14,12 @@ project(regolith CXX)
 
 # Degrees compiled into the DG operator (runtime choice within this range).
 set(REGOLITH_MAX_DEGREE 5 CACHE STRING "Highest polynomial degree compiled")
+# The multi-material system (2 and 3 materials) is compiled for these
+# dimensions and degrees 1..REGOLITH_MAX_MULTIMATERIAL_DEGREE.
+set(REGOLITH_MAX_MULTIMATERIAL_DIM 2 CACHE STRING
+  "Highest dimension of the multi-material operators")
+set(REGOLITH_MAX_MULTIMATERIAL_DEGREE 3 CACHE STRING
+  "Highest degree of the multi-material operators")
 
 # SIMD width of the DG operators (REGOLITH_SIMD=auto|off|avx2|avx512).
 include(${CMAKE_SOURCE_DIR}/cmake/simd.cmake)
@@ -36,11 +42,23 @@ foreach(dim 1 2 3)
   endforeach()
 endforeach()
 
+foreach(dim RANGE 1 ${REGOLITH_MAX_MULTIMATERIAL_DIM})
+  foreach(degree RANGE 1 ${REGOLITH_MAX_MULTIMATERIAL_DEGREE})
+    foreach(materials 2 3)
+      set(_file ${CMAKE_BINARY_DIR}/instantiations/multimaterial_operator_${dim}d_p${degree}_m${materials}.cc)
+      configure_file(${CMAKE_SOURCE_DIR}/source/dg/multimaterial_operator.inst.in ${_file} @ONLY)
+      list(APPEND REGOLITH_INSTANTIATIONS ${_file})
+    endforeach()
+  endforeach()
+endforeach()
+
 add_library(regolith_lib SHARED ${REGOLITH_SOURCES} ${REGOLITH_INSTANTIATIONS}
   ${REGOLITH_SIMD_INSTANTIATIONS})
 target_include_directories(regolith_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(regolith_lib PUBLIC
   REGOLITH_MAX_DEGREE=${REGOLITH_MAX_DEGREE}
+  REGOLITH_MAX_MULTIMATERIAL_DIM=${REGOLITH_MAX_MULTIMATERIAL_DIM}
+  REGOLITH_MAX_MULTIMATERIAL_DEGREE=${REGOLITH_MAX_MULTIMATERIAL_DEGREE}
   REGOLITH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 deal_ii_setup_target(regolith_lib)
 regolith_setup_simd(regolith_lib)

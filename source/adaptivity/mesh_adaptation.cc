@@ -287,8 +287,10 @@ namespace regolith::adaptivity
                             dof_handler.get_fe(),
                             quadrature,
                             update_values | update_JxW_values);
-    std::vector<Vector<double>> values(quadrature.size(),
-                                       Vector<double>(dim + 2));
+    // The first dim + 2 components: the (mixture) density, momentum and
+    // energy of any system.
+    std::vector<Vector<double>> values(
+      quadrature.size(), Vector<double>(dof_handler.get_fe().n_components()));
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {

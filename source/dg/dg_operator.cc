@@ -24,6 +24,37 @@ namespace regolith::dg
                        " is not compiled in; accepted: 0 to " +
                        std::to_string(REGOLITH_MAX_DEGREE));
     }
+
+
+    // The same over the compiled multi-material degrees and material
+    // counts.
+    template <int dim, int degree, int n_materials>
+    std::unique_ptr<DGOperatorBase<dim>>
+    create_multimaterial(const unsigned int           requested,
+                         const OperatorSettings<dim> &settings)
+    {
+      if constexpr (dim > REGOLITH_MAX_MULTIMATERIAL_DIM)
+        throw InputError("Parameter <Dimension>: multi-material runs are "
+                         "compiled for dimensions 1 to " +
+                         std::to_string(REGOLITH_MAX_MULTIMATERIAL_DIM));
+      else
+        {
+          if (requested == degree && settings.materials.size() == n_materials)
+            return make_multimaterial_operator<dim, degree, n_materials>(
+              settings);
+          if constexpr (n_materials < 3)
+            return create_multimaterial<dim, degree, n_materials + 1>(
+              requested, settings);
+          else if constexpr (degree < REGOLITH_MAX_MULTIMATERIAL_DEGREE)
+            return create_multimaterial<dim, degree + 1, 2>(requested,
+                                                            settings);
+          throw InputError(
+            "Parameter <Discretization/Polynomial degree>: " +
+            std::to_string(requested) +
+            " is not compiled for multi-material runs; accepted: 1 to " +
+            std::to_string(REGOLITH_MAX_MULTIMATERIAL_DEGREE));
+        }
+    }
   } // namespace
 
 
@@ -32,6 +63,8 @@ namespace regolith::dg
   create_dg_operator(const unsigned int           degree,
                      const OperatorSettings<dim> &settings)
   {
+    if (settings.materials.size() > 0)
+      return create_multimaterial<dim, 1, 2>(degree, settings);
     return create_for_degree<dim, 0>(degree, settings);
   }
 

@@ -72,6 +72,12 @@ namespace regolith::dg
                                          const double               dt,
                                          VectorType &solution) const
   {
+    // After every stage: the system's pointwise relaxation, then the
+    // limiter.
+    const auto limit = [&op](VectorType &w) {
+      op.relax(w);
+      op.limit(w);
+    };
     if (scheme == TimeSteppingScheme::ssp_rk3)
       {
         // Shu & Osher (1988), eq. 2.18:
@@ -82,17 +88,17 @@ namespace regolith::dg
         op.apply(time, solution, stage_rate);
         stage_state = solution;
         stage_state.add(dt, stage_rate);
-        op.limit(stage_state);
+        limit(stage_state);
 
         op.apply(time + dt, stage_state, stage_rate);
         stage_state.add(dt, stage_rate);
         stage_state.sadd(0.25, 0.75, solution);
-        op.limit(stage_state);
+        limit(stage_state);
 
         op.apply(time + 0.5 * dt, stage_state, stage_rate);
         stage_state.add(dt, stage_rate);
         solution.sadd(1. / 3., 2. / 3., stage_state);
-        op.limit(solution);
+        limit(solution);
         return;
       }
 
@@ -117,9 +123,9 @@ namespace regolith::dg
                                         next,
                                         solution);
             if (!last)
-              op.limit(next);
+              limit(next);
           }
-        op.limit(solution);
+        limit(solution);
         return;
       }
 
@@ -136,9 +142,9 @@ namespace regolith::dg
                                    solution,
                                    stage_state);
         if (!last)
-          op.limit(stage_state);
+          limit(stage_state);
       }
-    op.limit(solution);
+    limit(solution);
   }
 
   template class TimeIntegrator<1>;

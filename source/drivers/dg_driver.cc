@@ -165,6 +165,7 @@ namespace regolith::drivers
 
     io::CheckpointSettings::declare_parameters(prm);
     adaptivity::MeshAdaptation<dim>::declare_parameters(prm);
+    problem::MaterialRegions<dim>::declare_parameters(prm);
   }
 
 
@@ -201,6 +202,41 @@ namespace regolith::drivers
     check_input(!run_settings.wants("errors") || problem.solution->is_exact(),
                 "Output/Report",
                 "'errors' needs an initial condition with an exact solution");
+
+    // Several materials: their regions and states replace the Initial
+    // conditions; boundaries stay (doc/multimaterial.md).
+    regions.parse_parameters(prm, geometry.lower);
+    if (regions.n_materials() > 0)
+      {
+        check_input(dim <= REGOLITH_MAX_MULTIMATERIAL_DIM,
+                    "Dimension",
+                    "multi-material runs are compiled for 1 to " +
+                      std::to_string(REGOLITH_MAX_MULTIMATERIAL_DIM) +
+                      " dimensions (REGOLITH_MAX_MULTIMATERIAL_DIM)");
+        check_input(degree >= 1 && degree <= REGOLITH_MAX_MULTIMATERIAL_DEGREE,
+                    "Discretization/Polynomial degree",
+                    "multi-material runs are compiled for degrees 1 to " +
+                      std::to_string(REGOLITH_MAX_MULTIMATERIAL_DEGREE));
+        check_input(!run_settings.wants("errors"),
+                    "Output/Report",
+                    "'errors' needs an exact solution; a multi-material run "
+                    "has none");
+        for (const auto &[id, state] : problem.boundaries.inflow_states)
+          check_input(false,
+                      "Boundary conditions/Types",
+                      "inflow boundaries (id " + std::to_string(id) +
+                        ") are not available with several materials; use "
+                        "outflow (far field = the initial state)");
+        const auto far_field = regions.conserved_state();
+        for (auto &[id, state] : problem.boundaries.far_field_states)
+          state = far_field;
+        if (adaptation.enabled())
+          for (const auto &name : adaptation.criterion_names())
+            check_input(name != "pressure gradient",
+                        "Mesh refinement/Criteria",
+                        "'pressure gradient' is not available with several "
+                        "materials; use density gradient or shock indicator");
+      }
   }
 
 
@@ -227,9 +263,10 @@ namespace regolith::drivers
                                       problem.periodic,
                                       degree,
                                       comm,
-                                      write_files);
+                                      write_files,
+                                      n_components());
     MappingQ1<dim>        mapping;
-    FESystem<dim>         fe(FE_DGQ<dim>(degree), dim + 2);
+    FESystem<dim>         fe(FE_DGQ<dim>(degree), n_components());
     std::unique_ptr<parallel::TriangulationBase<dim>> tria;
     DoFHandler<dim>                                   dof_handler;
 
@@ -262,6 +299,7 @@ namespace regolith::drivers
 
     dg::OperatorSettings<dim> settings;
     settings.eos        = eos;
+    settings.materials  = regions.material_list();
     settings.flux       = flux;
     settings.boundaries = problem.boundaries;
     settings.limiter    = limiter;
@@ -305,6 +343,8 @@ namespace regolith::drivers
         solution.copy_locally_owned_data_from(resumed_solution);
         resumed_solution.reinit(0);
       }
+    else if (regions.n_materials() > 0)
+      set_multimaterial_state(mapping, dof_handler, *op, solution);
     else
       {
         // The user's data first (bad input, exit 1), then its projection.
@@ -342,8 +382,13 @@ namespace regolith::drivers
          ++c)
       if (adapt())
         {
-          op->project(initial, solution);
-          op->limit(solution);
+          if (regions.n_materials() > 0)
+            set_multimaterial_state(mapping, dof_handler, *op, solution);
+          else
+            {
+              op->project(initial, solution);
+              op->limit(solution);
+            }
           log.message("Initial adaptation " + std::to_string(c + 1) + ": " +
                       std::to_string(tria->n_global_active_cells()) +
                       " cells, " + std::to_string(dof_handler.n_dofs()) +
@@ -362,7 +407,11 @@ namespace regolith::drivers
     if (!all_admissible())
       {
         const std::string where =
-          describe_inadmissible_state(admissible, comm, 0, 0.);
+          describe_inadmissible_state(admissible,
+                                      comm,
+                                      0,
+                                      0.,
+                                      op->component_names());
         if (checkpoints.resuming())
           throw UnphysicalStateError("The resumed state is inadmissible: " +
                                      where);
@@ -383,14 +432,20 @@ namespace regolith::drivers
         MPI_Barrier(comm);
         if (run_settings.write_fields)
           fields =
-            std::make_unique<postprocess::FieldOutput<dim>>(directory,
-                                                            eos,
-                                                            field_format);
+            std::make_unique<postprocess::FieldOutput<dim>>(
+              directory,
+              eos,
+              field_format,
+              regions.n_materials() > 0 ?
+                std::make_shared<physics::MaterialList>(
+                  regions.material_list()) :
+                nullptr);
         statistics = std::make_unique<postprocess::StatisticsFile<dim>>(
           directory + "/statistics.csv",
           comm,
           checkpoints.resuming() ? checkpoints.resumed_state().statistics_size :
-                                   0);
+                                   0,
+          regions.material_list().names);
       }
 
     std::vector<std::string> statistics_lines;
@@ -405,7 +460,14 @@ namespace regolith::drivers
           std::ostringstream name;
           name << directory << "/line_probe_" << std::setw(4)
                << std::setfill('0') << n_outputs << ".csv";
-          line_probe.write(mapping, dof_handler, w, *eos, name.str());
+          line_probe.write(mapping,
+                           dof_handler,
+                           w,
+                           *eos,
+                           name.str(),
+                           regions.n_materials() > 0 ?
+                             &regions.material_list() :
+                             nullptr);
         }
       statistics_lines.push_back(format_statistics(t, s));
       ++n_outputs;
@@ -472,7 +534,8 @@ namespace regolith::drivers
     // checkpoint to resume from, e.g. with a smaller Courant number).
     const auto stop_unphysical = [&]() {
       std::string message =
-        describe_inadmissible_state(admissible, comm, step, time);
+        describe_inadmissible_state(
+          admissible, comm, step, time, op->component_names());
       if (fields)
         fields->write(mapping,
                       dof_handler,
@@ -563,7 +626,8 @@ namespace regolith::drivers
                 throw UnphysicalStateError(
                   "After the mesh adaptation of step " + std::to_string(step) +
                   ": " +
-                  describe_inadmissible_state(admissible, comm, step, time));
+                  describe_inadmissible_state(
+                    admissible, comm, step, time, op->component_names()));
             }
         // After a checkpoint, an adaptive 2D/3D run goes on from the mesh
         // it wrote, rebuilt as a resumed run rebuilds it: deal.II numbers a

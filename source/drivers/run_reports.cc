@@ -74,7 +74,8 @@ namespace regolith::drivers
   describe_inadmissible_state(const dg::AdmissibilityReport<dim> &report,
                               MPI_Comm                            comm,
                               const unsigned int                  step,
-                              const double                        time)
+                              const double                        time,
+                              const std::vector<std::string>     &names)
   {
     // The lowest rank that saw a bad state tells the others.
     const unsigned int me = dealii::Utilities::MPI::this_mpi_process(comm);
@@ -88,6 +89,20 @@ namespace regolith::drivers
       data[2 + d] = report.position[d];
     if (reporter != dealii::numbers::invalid_unsigned_int)
       MPI_Bcast(data, 5, MPI_DOUBLE, reporter, comm);
+    // A system with more than (rho, rho u, rho E): all its components.
+    std::string components;
+    if (names.size() > dim + 2 &&
+        reporter != dealii::numbers::invalid_unsigned_int)
+      {
+        std::vector<double> state(names.size(), 0.);
+        if (me == reporter && report.state.size() == names.size())
+          state = report.state;
+        MPI_Bcast(state.data(), state.size(), MPI_DOUBLE, reporter, comm);
+        components = " Components there:";
+        for (unsigned int c = 0; c < names.size(); ++c)
+          components += (c ? ", " : " ") + names[c] + " = " + g6(state[c]);
+        components += ".";
+      }
     char text[512];
     if (step == 0)
       {
@@ -101,7 +116,7 @@ namespace regolith::drivers
                       data[2],
                       data[3],
                       data[4]);
-        return text;
+        return text + components;
       }
     std::snprintf(text,
                   sizeof(text),
@@ -116,7 +131,7 @@ namespace regolith::drivers
                   data[2],
                   data[3],
                   data[4]);
-    return text;
+    return text + components;
   }
 
 
@@ -296,15 +311,18 @@ namespace regolith::drivers
   describe_inadmissible_state(const dg::AdmissibilityReport<1> &,
                               MPI_Comm,
                               unsigned int,
-                              double);
+                              double,
+                              const std::vector<std::string> &);
   template std::string
   describe_inadmissible_state(const dg::AdmissibilityReport<2> &,
                               MPI_Comm,
                               unsigned int,
-                              double);
+                              double,
+                              const std::vector<std::string> &);
   template std::string
   describe_inadmissible_state(const dg::AdmissibilityReport<3> &,
                               MPI_Comm,
                               unsigned int,
-                              double);
+                              double,
+                              const std::vector<std::string> &);
 } // namespace regolith::drivers

@@ -244,7 +244,8 @@ namespace regolith::io
                                   const std::array<bool, dim>  &periodic,
                                   const unsigned int            degree,
                                   MPI_Comm                      comm,
-                                  const bool                    may_write)
+                                  const bool                    may_write,
+                                  const unsigned int            n_components)
     : settings(settings)
     , directory(fs::path(settings.directory).is_absolute() ?
                   settings.directory :
@@ -252,6 +253,7 @@ namespace regolith::io
     , geometry(geometry)
     , periodic(periodic)
     , degree(degree)
+    , n_components(n_components)
     , comm(comm)
     , may_write(may_write)
   {
@@ -363,9 +365,12 @@ namespace regolith::io
                 "is " + std::to_string(degree) + ", but " + where +
                   " was written with degree " + std::to_string(saved_degree) +
                   "; resume with the same degree");
-    check_input(std::stoul(get("components")) == dim + 2,
+    check_input(std::stoul(get("components")) == n_components,
                 "Checkpointing/Resume",
-                where + " has a different number of solution components");
+                where + " has " + get("components") +
+                  " solution components, this run " +
+                  std::to_string(n_components) +
+                  " (another number of materials?)");
     {
       std::istringstream in(get("coarse_mesh"));
       bool               same = true;

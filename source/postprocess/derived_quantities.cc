@@ -8,8 +8,10 @@ namespace regolith::postprocess
 {
   template <int dim>
   DerivedQuantities<dim>::DerivedQuantities(
-    std::shared_ptr<const eos::EquationOfState> eos)
+    std::shared_ptr<const eos::EquationOfState>  eos,
+    std::shared_ptr<const physics::MaterialList> materials)
     : eos(eos)
+    , materials(materials)
   {}
 
 
@@ -19,6 +21,11 @@ namespace regolith::postprocess
     const dealii::DataPostprocessorInputs::Vector<dim> &inputs,
     std::vector<dealii::Vector<double>>                &computed) const
   {
+    if (materials)
+      {
+        evaluate_materials(inputs, computed);
+        return;
+      }
     const unsigned int  n = inputs.solution_values.size();
     std::vector<double> rho(n), e(n), p(n), c(n), T(n);
     for (unsigned int q = 0; q < n; ++q)
@@ -53,6 +60,56 @@ namespace regolith::postprocess
 
 
   template <int dim>
+  void
+  DerivedQuantities<dim>::evaluate_materials(
+    const dealii::DataPostprocessorInputs::Vector<dim> &inputs,
+    std::vector<dealii::Vector<double>>                &computed) const
+  {
+    const unsigned int                  n_materials = materials->size();
+    const physics::MultiMaterialLayout layout{dim, n_materials};
+    for (unsigned int q = 0; q < inputs.solution_values.size(); ++q)
+      {
+        const double *w     = inputs.solution_values[q].begin();
+        auto         &out   = computed[q];
+        const double  rho   = w[0];
+        double        speed = 0., m2 = 0., p = 0., a = 0., c2 = 0.;
+        out[0]              = rho;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            out[1 + d] = w[1 + d] / rho;
+            speed += out[1 + d] * out[1 + d];
+            m2 += w[1 + d] * w[1 + d];
+          }
+        for (unsigned int m = 0; m < n_materials; ++m)
+          {
+            const auto   s   = physics::material_state(layout, m, w);
+            const auto  &eos = *materials->eos[m];
+            double       p_m = 0., c_m = 0., T_m = std::nan("");
+            if (s.density > 0.)
+              {
+                eos.pressure_and_sound_speed(
+                  1, &s.density, &s.internal_energy, &p_m, &c_m);
+                eos.temperature(1, &s.density, &s.internal_energy, &T_m);
+                p += s.volume_fraction * p_m;
+                a += s.volume_fraction;
+                c2 += w[layout.partial_density(m)] / rho * c_m * c_m;
+              }
+            const unsigned int first = dim + 6 + 4 * m;
+            out[first]               = s.volume_fraction;
+            out[first + 1]           = s.density;
+            out[first + 2]           = p_m;
+            out[first + 3]           = T_m;
+          }
+        out[dim + 1] = a > 0. ? p / a : 0.;
+        out[dim + 2] = (w[dim + 1] - 0.5 * m2 / rho) / rho;
+        out[dim + 3] = std::sqrt(c2);
+        out[dim + 4] = std::sqrt(speed) / out[dim + 3];
+        out[dim + 5] = std::nan("");
+      }
+  }
+
+
+  template <int dim>
   std::vector<std::string>
   DerivedQuantities<dim>::get_names() const
   {
@@ -65,6 +122,11 @@ namespace regolith::postprocess
                              "mach_number",
                              "temperature"})
       names.emplace_back(name);
+    if (materials)
+      for (const auto &material : materials->names)
+        for (const std::string quantity :
+             {"volume_fraction_", "density_", "pressure_", "temperature_"})
+          names.push_back(quantity + material);
     return names;
   }
 
@@ -77,7 +139,8 @@ namespace regolith::postprocess
     std::vector<DataComponentInterpretation> kinds = {component_is_scalar};
     for (unsigned int d = 0; d < dim; ++d)
       kinds.push_back(component_is_part_of_vector);
-    for (unsigned int i = 0; i < 5; ++i)
+    const unsigned int n_scalars = 5 + (materials ? 4 * materials->size() : 0);
+    for (unsigned int i = 0; i < n_scalars; ++i)
       kinds.push_back(component_is_scalar);
     return kinds;
   }

@@ -47,9 +47,10 @@ namespace regolith::postprocess
   template <int dim>
   FieldOutput<dim>::FieldOutput(const std::string &directory,
                                 std::shared_ptr<const eos::EquationOfState> eos,
-                                const FieldFormat format)
+                                const FieldFormat format,
+                                std::shared_ptr<const physics::MaterialList> materials)
     : directory(directory)
-    , derived(eos)
+    , derived(eos, materials)
     , format(format)
   {}
 

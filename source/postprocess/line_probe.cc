@@ -12,6 +12,28 @@
 
 namespace regolith::postprocess
 {
+  namespace
+  {
+    /// The n_components values of the solution at the points (collective).
+    template <int n_components, int dim>
+    std::vector<std::vector<double>>
+    point_states(const dealii::Mapping<dim>                 &mapping,
+                 const dealii::DoFHandler<dim>              &dof_handler,
+                 const dg::VectorType                       &solution,
+                 const std::vector<dealii::Point<dim>>      &points,
+                 dealii::Utilities::MPI::RemotePointEvaluation<dim> &cache)
+    {
+      const auto values = dealii::VectorTools::point_values<n_components>(
+        mapping, dof_handler, solution, points, cache);
+      std::vector<std::vector<double>> states(values.size());
+      for (unsigned int i = 0; i < values.size(); ++i)
+        for (unsigned int c = 0; c < n_components; ++c)
+          states[i].push_back(values[i][c]);
+      return states;
+    }
+  } // namespace
+
+
   template <int dim>
   void
   LineProbe<dim>::declare_parameters(dealii::ParameterHandler &prm)
@@ -92,16 +114,18 @@ namespace regolith::postprocess
                         const dealii::DoFHandler<dim> &dof_handler,
                         const dg::VectorType          &solution,
                         const eos::EquationOfState    &eos,
-                        const std::string             &file_name) const
+                        const std::string             &file_name,
+                        const physics::MaterialList   *materials) const
   {
     using namespace dealii;
     solution.update_ghost_values();
     Utilities::MPI::RemotePointEvaluation<dim> cache(1e-8);
-    const auto values = VectorTools::point_values<dim + 2>(mapping,
-                                                           dof_handler,
-                                                           solution,
-                                                           points,
-                                                           cache);
+    const unsigned int n_materials = materials ? materials->size() : 0;
+    const auto         values      = n_materials == 0 ?
+                                       point_states<dim + 2>(mapping, dof_handler, solution, points, cache) :
+                               n_materials == 2 ?
+                                       point_states<dim + 8>(mapping, dof_handler, solution, points, cache) :
+                                       point_states<dim + 11>(mapping, dof_handler, solution, points, cache);
     AssertThrow(cache.all_points_found(),
                 ExcMessage("Output/Line probe: some points lie outside the "
                            "domain"));
@@ -109,8 +133,14 @@ namespace regolith::postprocess
     if (Utilities::MPI::this_mpi_process(dof_handler.get_communicator()) != 0)
       return;
     std::ofstream out(file_name);
-    out << "x,y,z,density,velocity_x,velocity_y,velocity_z,pressure\n";
+    out << "x,y,z,density,velocity_x,velocity_y,velocity_z,pressure";
+    if (materials)
+      for (const auto &name : materials->names)
+        out << ",volume_fraction_" << name << ",density_" << name
+            << ",pressure_" << name;
+    out << '\n';
     out << std::setprecision(10);
+    const physics::MultiMaterialLayout layout{dim, n_materials};
     for (unsigned int i = 0; i < points.size(); ++i)
       {
         const auto  &w    = values[i];
@@ -126,8 +156,23 @@ namespace regolith::postprocess
         for (unsigned int d = 0; d < dim; ++d)
           x[d] = points[i][d];
         out << x[0] << ',' << x[1] << ',' << x[2] << ',' << rho << ',' << u[0]
-            << ',' << u[1] << ',' << u[2] << ',' << eos.pressure(rho, e)
-            << '\n';
+            << ',' << u[1] << ',' << u[2] << ',';
+        if (!materials)
+          out << eos.pressure(rho, e) << '\n';
+        else
+          {
+            out << physics::mixture_pressure(*materials, layout, w.data());
+            for (unsigned int m = 0; m < n_materials; ++m)
+              {
+                const auto s = physics::material_state(layout, m, w.data());
+                out << ',' << s.volume_fraction << ',' << s.density << ','
+                    << (s.density > 0. ?
+                          materials->eos[m]->pressure(s.density,
+                                                      s.internal_energy) :
+                          0.);
+              }
+            out << '\n';
+          }
       }
   }
 

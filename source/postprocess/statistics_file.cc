@@ -7,10 +7,13 @@
 namespace regolith::postprocess
 {
   template <int dim>
-  StatisticsFile<dim>::StatisticsFile(const std::string   &file_name,
-                                      MPI_Comm             comm,
-                                      const std::uintmax_t resume_size)
-    : file_name(file_name)
+  StatisticsFile<dim>::StatisticsFile(
+    const std::string              &file_name,
+    MPI_Comm                        comm,
+    const std::uintmax_t            resume_size,
+    const std::vector<std::string> &materials)
+    : n_materials(materials.size())
+    , file_name(file_name)
   {
     if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
       return;
@@ -28,7 +31,10 @@ namespace regolith::postprocess
       }
     out.open(file_name);
     out << "step,time,dt,mass,momentum_x,momentum_y,momentum_z,energy,"
-           "min_density,max_density,min_pressure,max_pressure,n_cells\n";
+           "min_density,max_density,min_pressure,max_pressure,n_cells";
+    for (const auto &name : materials)
+      out << ",mass_" << name << ",volume_" << name;
+    out << '\n';
     out.precision(12);
   }
 
@@ -46,8 +52,14 @@ namespace regolith::postprocess
     out << step << ',' << time << ',' << dt << ',' << s.mass << ','
         << s.momentum[0] << ',' << s.momentum[1] << ',' << s.momentum[2] << ','
         << s.energy << ',' << s.min_density << ',' << s.max_density << ','
-        << s.min_pressure << ',' << s.max_pressure << ',' << n_cells
-        << std::endl;
+        << s.min_pressure << ',' << s.max_pressure << ',' << n_cells;
+    // Layout of physics::MultiMaterialLayout: partial densities, energies,
+    // volume fractions after the dim + 2 mixture components.
+    if (s.component_integrals.size() == dim + 2 + 3 * n_materials)
+      for (unsigned int m = 0; m < n_materials; ++m)
+        out << ',' << s.component_integrals[dim + 2 + m] << ','
+            << s.component_integrals[dim + 2 + 2 * n_materials + m];
+    out << std::endl;
   }
 
   template <int dim>

@@ -125,6 +125,19 @@ namespace regolith::adaptivity
 
     std::vector<std::shared_ptr<const RefinementCriterion<dim>>> criteria;
 
+  public:
+    /// The names of the chosen criteria.
+    std::vector<std::string>
+    criterion_names() const
+    {
+      std::vector<std::string> names;
+      for (const auto &criterion : criteria)
+        names.push_back(criterion->name());
+      return names;
+    }
+
+  private:
+
     /// The largest indicator of all criteria per locally owned cell.
     dealii::Vector<float>
     compute_indicator(const dealii::DoFHandler<dim> &dof_handler,

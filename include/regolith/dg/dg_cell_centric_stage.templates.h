@@ -10,9 +10,9 @@
 
 namespace regolith::dg
 {
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   void
-  DGOperator<dim, k>::apply_cell_centric_stage(const double      time,
+  DGOperator<dim, k, System>::apply_cell_centric_stage(const double      time,
                                                const double      a_dt,
                                                const double      b_dt,
                                                const bool        first_stage,
@@ -46,9 +46,9 @@ namespace regolith::dg
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   void
-  DGOperator<dim, k>::local_apply_cell_centric_stage(
+  DGOperator<dim, k, System>::local_apply_cell_centric_stage(
     VectorType       &next,
     const VectorType &src,
     VectorType       &solution,
@@ -68,16 +68,17 @@ namespace regolith::dg
     constexpr unsigned int n_dofs = CellEvaluation::static_dofs_per_cell;
     Number *const          rate   = cell_rate.data();
     const Number           a(a_dt), b(b_dt);
-    const auto submit_m = [&](const unsigned int q, const StateTensor &f) {
-      phi_m.submit_value(-f, q);
-    };
+    const auto submit_m =
+      [&](const unsigned int q, const StateTensor &f, const StateTensor &) {
+        phi_m.submit_value(-f, q);
+      };
 
     for (unsigned int cell = cell_range.first; cell < cell_range.second; ++cell)
       {
         // R: the faces of the cell (numerical flux out of it), then the
         // cell integral summed into them. phi keeps the cell's DoF values.
         phi.reinit(cell);
-        phi.gather_evaluate(src, dealii::EvaluationFlags::values);
+        phi.gather_evaluate(src, cell_evaluation_flags);
         for (unsigned int f = 0; f < 2 * dim; ++f)
           {
             const dealii::types::boundary_id id =
@@ -105,7 +106,7 @@ namespace regolith::dg
                 rate[i] += face_rate[i];
           }
         submit_cell_flux(phi);
-        phi.integrate(dealii::EvaluationFlags::gradients, rate, true);
+        phi.integrate(cell_integration_flags, rate, true);
 
         // k = M^{-1} R, then the two-register update of the cell's DoFs.
         phi_w.reinit(cell);

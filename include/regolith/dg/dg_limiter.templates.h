@@ -13,15 +13,16 @@
 
 namespace regolith::dg
 {
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   void
-  DGOperator<dim, k>::setup_limiter()
+  DGOperator<dim, k, System>::setup_limiter()
   {
     const auto &dof_handler = matrix_free.get_dof_handler();
     blending.reinit(dof_handler.get_triangulation().n_active_cells());
     const unsigned int n = dealii::Utilities::pow(k + 1, dim);
     for (auto *v : {&node_rho, &node_e, &node_p, &node_c, &modes})
       v->resize(n);
+    node_states.resize(n * n_components);
     if (k == 0)
       return;
 
@@ -57,9 +58,9 @@ namespace regolith::dg
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   void
-  DGOperator<dim, k>::limit(VectorType &solution) const
+  DGOperator<dim, k, System>::limit(VectorType &solution) const
   {
     const LimiterSettings &limiter = settings.limiter;
     if (!limiter.positivity && !limiter.density_bounds &&
@@ -71,7 +72,6 @@ namespace regolith::dg
     MassEvaluation     phi(matrix_free, 0, 1);
     const unsigned int n    = dealii::Utilities::pow(k + 1, dim);
     const unsigned int n_qm = phi.n_q_points;
-    const auto        &eos  = *settings.eos;
     blending                = 0.f;
 
     // Smoothness threshold and sharpness of Hennemann et al. (2021), eq. 37.
@@ -101,20 +101,13 @@ namespace regolith::dg
         // cell and are not touched.
         double w_mean[n_simd_lanes][n_components];
         bool   good_mean[n_simd_lanes];
-        auto   internal_energy = [&](const double *w) {
-          double m2 = 0.;
-          for (unsigned int d = 0; d < dim; ++d)
-            m2 += w[1 + d] * w[1 + d];
-          return (w[dim + 1] - 0.5 * m2 / w[0]) / w[0];
-        };
-        bool any_good = false;
+        bool   any_good = false;
         for (unsigned int v = 0; v < n_lanes; ++v)
           {
             for (unsigned int c = 0; c < n_components; ++c)
               w_mean[v][c] = mean[c][v];
-            good_mean[v] =
-              eos.is_admissible(w_mean[v][0], internal_energy(w_mean[v]));
-            any_good = any_good || good_mean[v];
+            good_mean[v] = system.is_admissible(w_mean[v]);
+            any_good     = any_good || good_mean[v];
           }
         if (!any_good)
           continue;
@@ -134,20 +127,14 @@ namespace regolith::dg
               if (!good_mean[v])
                 continue;
               for (unsigned int i = 0; i < n; ++i)
-                {
-                  double w[n_components];
-                  for (unsigned int c = 0; c < n_components; ++c)
-                    w[c] = dofs[c * n + i][v];
-                  node_rho[i] = w[0];
-                  node_e[i]   = internal_energy(w);
-                }
-              eos.pressure_and_sound_speed(n,
-                                           node_rho.data(),
-                                           node_e.data(),
-                                           node_p.data(),
-                                           node_c.data());
-              for (unsigned int i = 0; i < n; ++i)
-                node_p[i] *= node_rho[i];
+                for (unsigned int c = 0; c < n_components; ++c)
+                  node_states[i * n_components + c] = dofs[c * n + i][v];
+              system.indicator_quantity(n,
+                                        node_states.data(),
+                                        node_rho.data(),
+                                        node_e.data(),
+                                        node_p.data(),
+                                        node_c.data());
               for (unsigned int j = 0; j < n; ++j)
                 {
                   modes[j] = 0.;
@@ -236,6 +223,7 @@ namespace regolith::dg
                   theta = std::min(theta, (wm[0] - lower) / (wm[0] - w[0]));
                 else if (w[0] > upper)
                   theta = std::min(theta, (upper - wm[0]) / (w[0] - wm[0]));
+                theta = std::min(theta, system.linear_bounds_factor(wm, w));
               }
             if (!limiter.positivity)
               {
@@ -248,9 +236,7 @@ namespace regolith::dg
             // halvings resolve t to round-off, so that the result does not
             // depend on the path (rank count, SIMD lanes) beyond round-off.
             // The margin keeps the points strictly inside the set.
-            const double margin =
-              1e-10 * std::abs(internal_energy(wm) -
-                               eos.minimum_internal_energy(wm[0]));
+            const auto margin = system.admissibility_margin(wm);
             double theta_e = 1.;
             for (unsigned int i = 0; i < n_p; ++i)
               {
@@ -259,8 +245,7 @@ namespace regolith::dg
                 auto admissible = [&](const double t) {
                   for (unsigned int c = 0; c < n_components; ++c)
                     x[c] = wm[c] + t * theta * (w[c] - wm[c]);
-                  const double e_x = internal_energy(x);
-                  return e_x > eos.minimum_internal_energy(x[0]) + margin;
+                  return system.is_inside(x, margin);
                 };
                 if (admissible(theta_e))
                   continue;
@@ -281,9 +266,9 @@ namespace regolith::dg
   }
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   void
-  DGOperator<dim, k>::setup_density_bounds()
+  DGOperator<dim, k, System>::setup_density_bounds()
   {
     neighbor_offsets.clear();
     neighbor_cells.clear();
@@ -333,9 +318,9 @@ namespace regolith::dg
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   void
-  DGOperator<dim, k>::compute_density_means(const VectorType &solution) const
+  DGOperator<dim, k, System>::compute_density_means(const VectorType &solution) const
   {
     MassEvaluation phi(matrix_free, 0, 1);
     for (unsigned int cell = 0; cell < matrix_free.n_cell_batches(); ++cell)

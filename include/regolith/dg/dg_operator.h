@@ -15,10 +15,13 @@
 #include <regolith/dg/boundary_descriptor.h>
 #include <regolith/dg/limiter_settings.h>
 #include <regolith/eos/equation_of_state.h>
+#include <regolith/physics/multimaterial_layout.h>
 #include <regolith/physics/numerical_flux.h>
 
 #include <array>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace regolith::dg
 {
@@ -33,6 +36,9 @@ namespace regolith::dg
     double                energy      = 0.;
     double                min_density = 0., max_density = 0.;
     double                min_pressure = 0., max_pressure = 0.;
+    /// The integral of every solution component (multi-material: partial
+    /// densities give each material's mass, volume fractions its volume).
+    std::vector<double> component_integrals;
   };
 
   /// First inadmissible quadrature-point state found, if any.
@@ -42,13 +48,19 @@ namespace regolith::dg
     bool               admissible = true;
     dealii::Point<dim> position;
     double             density = 0., internal_energy = 0.;
+    /// All components of the state there.
+    std::vector<double> state;
   };
 
   /// What the operator needs beyond the mesh: EOS, flux, boundaries.
   template <int dim>
   struct OperatorSettings
   {
+    /// The material of the single-material (Euler) system.
     std::shared_ptr<const eos::EquationOfState> eos;
+    /// If not empty: the multi-material system of these materials
+    /// (physics::MultiMaterialSystem) instead of the Euler system.
+    physics::MaterialList   materials;
     physics::NumericalFlux  flux = physics::NumericalFlux::hllc;
     BoundaryDescriptor<dim> boundaries;
     LimiterSettings         limiter;
@@ -80,6 +92,15 @@ namespace regolith::dg
 
     virtual void
     initialize_vector(VectorType &vector) const = 0;
+
+    /// Components of the solution: dim + 2 for one material, more for a
+    /// system that carries quantities with the material.
+    virtual unsigned int
+    n_solution_components() const = 0;
+
+    /// Names of the solution components (for output and checkpoints).
+    virtual std::vector<std::string>
+    component_names() const = 0;
 
     /// dst = M^{-1} R(time, src).
     virtual void
@@ -160,6 +181,15 @@ namespace regolith::dg
     virtual void
     limit(VectorType &solution) const = 0;
 
+    /**
+     * The system's pointwise irreversible update (multi-material: pressure
+     * relaxation, doc/multimaterial.md) at the k + 1 Gauss points of every
+     * cell, projected back exactly; nothing for the Euler system. Called
+     * before limit() after every stage.
+     */
+    virtual void
+    relax(VectorType &solution) const = 0;
+
     /// Blending factor alpha per active cell from the last limit().
     virtual const dealii::Vector<float> &
     blending_factors() const = 0;
@@ -177,8 +207,16 @@ namespace regolith::dg
   std::unique_ptr<DGOperatorBase<dim>>
   make_dg_operator(const OperatorSettings<dim> &settings);
 
+  /// Builds the multi-material operator of one compiled dimension, degree
+  /// and number of materials (multimaterial_operator_<dim>d_p<k>_m<n>.cc).
+  template <int dim, int degree, int n_materials>
+  std::unique_ptr<DGOperatorBase<dim>>
+  make_multimaterial_operator(const OperatorSettings<dim> &settings);
+
   /// Builds the operator of a degree chosen at run time,
-  /// 0..REGOLITH_MAX_DEGREE.
+  /// 0..REGOLITH_MAX_DEGREE, for the system the settings name: Euler or,
+  /// with settings.materials, the multi-material system (degrees
+  /// 1..REGOLITH_MAX_MULTIMATERIAL_DEGREE, 1D and 2D).
   template <int dim>
   std::unique_ptr<DGOperatorBase<dim>>
   create_dg_operator(unsigned int                 degree,

@@ -16,6 +16,8 @@
 #include <regolith/dg/positivity_points.h>
 #include <regolith/physics/characteristic_boundary.h>
 #include <regolith/physics/conserved_state.h>
+#include <regolith/physics/euler_system.h>
+#include <regolith/physics/multimaterial_system.h>
 #include <regolith/physics/numerical_flux.h>
 
 #include <functional>
@@ -82,13 +84,13 @@ namespace regolith::dg
    * point values: this is the one place where a thermodynamic or
    * constitutive closure enters the operator.
    */
-  template <int dim, int k>
+  template <int dim, int k, typename System = physics::EulerSystem<dim>>
   class DGOperator : public DGOperatorBase<dim>
   {
   public:
     static constexpr int fe_degree    = k;
     using State                       = physics::ConservedState<dim>;
-    static constexpr int n_components = State::n_components;
+    static constexpr int n_components = System::n_components;
     static constexpr int n_q_1d       = k + 2;
     using Number                      = VectorizedNumber;
     using MatrixFreeType = typename DGOperatorBase<dim>::MatrixFreeType;
@@ -99,8 +101,28 @@ namespace regolith::dg
     using MassEvaluation =
       dealii::FEEvaluation<dim, k, k + 1, n_components, double, Number>;
     using StateTensor = dealii::Tensor<1, n_components, Number>;
+    /// The cell integral: the flux against gradients and, with
+    /// non-conservative products, their volume part against values.
+    static constexpr auto cell_evaluation_flags =
+      System::has_nonconservative_terms ?
+        static_cast<dealii::EvaluationFlags::EvaluationFlags>(
+          static_cast<unsigned int>(dealii::EvaluationFlags::values) |
+          static_cast<unsigned int>(dealii::EvaluationFlags::gradients)) :
+        dealii::EvaluationFlags::values;
+    static constexpr auto cell_integration_flags =
+      System::has_nonconservative_terms ?
+        static_cast<dealii::EvaluationFlags::EvaluationFlags>(
+          static_cast<unsigned int>(dealii::EvaluationFlags::values) |
+          static_cast<unsigned int>(dealii::EvaluationFlags::gradients)) :
+        dealii::EvaluationFlags::gradients;
 
-    explicit DGOperator(const OperatorSettings<dim> &settings);
+    DGOperator(const OperatorSettings<dim> &settings, System system);
+
+    unsigned int
+    n_solution_components() const override
+    {
+      return n_components;
+    }
 
     void
     reinit(const dealii::Mapping<dim>    &mapping,
@@ -152,6 +174,15 @@ namespace regolith::dg
 
     void
     limit(VectorType &solution) const override;
+
+    void
+    relax(VectorType &solution) const override;
+
+    std::vector<std::string>
+    component_names() const override
+    {
+      return system.component_names();
+    }
 
     const dealii::Vector<float> &
     blending_factors() const override
@@ -220,8 +251,8 @@ namespace regolith::dg
 
     /**
      * The numerical flux, with the normal of @p phi_m, at the points of an
-     * interior face whose two sides hold their values: submit(q, flux) per
-     * point. The states are read from the evaluators, not copied (3D
+     * interior face whose two sides hold their values: submit(q, f_m, f_p)
+     * per point (submit_face_flux()). The states are read from the evaluators, not copied (3D
      * states are 320 bytes per point).
      */
     template <typename Submit>
@@ -229,6 +260,20 @@ namespace regolith::dg
     interior_face_fluxes(const FaceEvaluation &phi_m,
                          const FaceEvaluation &phi_p,
                          const Submit         &submit) const;
+
+    /**
+     * The numerical flux at point @p q of a face, from the closures in
+     * p_m, c_m, thermo_m (side of @p w_m) and p_p, c_p, thermo_p:
+     * submit(q, f_m, f_p) with the fluxes seen by the two sides, which
+     * differ by the non-conservative fluctuation of the system.
+     */
+    template <typename Submit>
+    void
+    submit_face_flux(const Submit                         &submit,
+                     unsigned int                          q,
+                     const StateTensor                    &w_m,
+                     const StateTensor                    &w_p,
+                     const dealii::Tensor<1, dim, Number> &normal) const;
 
     /// The flux out of the domain at the points of a boundary face (values
     /// of the interior side in @p phi) with boundary id @p id:
@@ -258,22 +303,13 @@ namespace regolith::dg
     void
     setup_far_field();
 
-    /// rho and e at the points of @p phi into @p density and @p energy.
+    /// The values of @p phi at its points, as a callable for the system.
     template <typename Evaluation>
-    void
-    density_and_energy(const Evaluation &phi,
-                       Number           *density,
-                       Number           *energy) const;
-
-    /**
-     * Fills density, internal energy, pressure and sound speed at the @p n
-     * points of @p values, with one EOS call for the batch.
-     */
-    void
-    evaluate_closure(const unsigned int n,
-                     const StateTensor *values,
-                     Number            *pressure,
-                     Number            *sound_speed) const;
+    static auto
+    values_of(const Evaluation &phi)
+    {
+      return [&phi](const unsigned int q) { return phi.get_value(q); };
+    }
 
     /// Position of point @p point of the PositivityPoints of lane @p lane
     /// of cell batch @p cell (for error messages).
@@ -291,6 +327,7 @@ namespace regolith::dg
                    const dealii::Point<dim, Number>     &point) const;
 
     OperatorSettings<dim> settings;
+    System                system;
     MatrixFreeType        matrix_free;
     mutable double        evaluation_time = 0.;
     bool                  cell_centric    = false;
@@ -298,12 +335,12 @@ namespace regolith::dg
     // Scratch space per batch, sized once in reinit(): no allocation in the
     // loops. The loops run without threads (MPI parallelism only).
     mutable dealii::AlignedVector<StateTensor> values_m, values_p;
-    mutable dealii::AlignedVector<Number>      rho, e, p_m, p_p, c_m, c_p;
-    mutable dealii::AlignedVector<Number>      rho_p, e_p;
+    mutable typename System::Thermodynamics    thermo_m, thermo_p;
+    mutable dealii::AlignedVector<Number>      p_m, p_p, c_m, c_p;
+    mutable dealii::AlignedVector<Number>      rho_g, p_g;
     mutable dealii::AlignedVector<Number>      cell_rate;
     mutable dealii::AlignedVector<dealii::Tensor<1, dim, Number>> velocities;
-    mutable dealii::Vector<double>        boundary_value;
-    mutable dealii::AlignedVector<Number> e_ghost_roundtrip;
+    mutable dealii::Vector<double>                                boundary_value;
 
     // Far-field states of outflow boundaries, primitive, per point of each
     // outflow face (face batches, and the faces of cell batches for
@@ -318,14 +355,16 @@ namespace regolith::dg
     // for their values (components one after the other) and closure.
     PositivityPoints<dim, k>              positivity_points;
     mutable dealii::AlignedVector<Number> point_values;
-    mutable dealii::AlignedVector<Number> point_rho, point_e, point_p, point_c;
+    mutable typename System::Thermodynamics point_thermo;
+    mutable dealii::AlignedVector<Number> point_p, point_c;
     mutable dealii::AlignedVector<dealii::Tensor<1, dim, Number>> point_u;
 
     // Limiter data (dg_limiter.templates.h): the inverse Vandermonde matrix
     // of the Legendre modes at the nodes, each mode's degree, scratch.
     dealii::FullMatrix<double>    inverse_vandermonde;
     std::vector<unsigned int>     mode_degree;
-    mutable std::vector<double>   node_rho, node_e, node_p, node_c, modes;
+    mutable std::vector<double> node_states, node_rho, node_e, node_p, node_c,
+      modes;
     mutable dealii::Vector<float> blending;
 
     void
@@ -350,16 +389,18 @@ namespace regolith::dg
 
 
 
-  template <int dim, int k>
-  DGOperator<dim, k>::DGOperator(const OperatorSettings<dim> &settings)
+  template <int dim, int k, typename System>
+  DGOperator<dim, k, System>::DGOperator(const OperatorSettings<dim> &settings,
+                                         System                       system)
     : settings(settings)
+    , system(std::move(system))
   {}
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   void
-  DGOperator<dim, k>::reinit(const dealii::Mapping<dim>    &mapping,
+  DGOperator<dim, k, System>::reinit(const dealii::Mapping<dim>    &mapping,
                              const dealii::DoFHandler<dim> &dof_handler)
   {
     using namespace dealii;
@@ -397,16 +438,19 @@ namespace regolith::dg
     const unsigned int n_q_max = Utilities::pow(n_q_1d, dim);
     for (auto *v : {&values_m, &values_p})
       v->resize(n_q_max);
-    for (auto *v : {&rho, &e, &p_m, &p_p, &c_m, &c_p, &rho_p, &e_p})
+    thermo_m.resize(n_q_max);
+    thermo_p.resize(n_q_max);
+    for (auto *v : {&p_m, &p_p, &c_m, &c_p, &rho_g, &p_g})
       v->resize(n_q_max);
     cell_rate.resize(CellEvaluation::static_dofs_per_cell);
     velocities.resize(n_q_max);
-    e_ghost_roundtrip.resize(n_q_max);
     constexpr unsigned int n_p = PositivityPoints<dim, k>::n_points;
     point_values.resize(n_components * n_p);
-    for (auto *v : {&point_rho, &point_e, &point_p, &point_c})
+    point_thermo.resize(n_p);
+    for (auto *v : {&point_p, &point_c})
       v->resize(n_p);
     point_u.resize(n_p);
+    system.reserve(std::max(n_q_max, n_p));
     boundary_value.reinit(n_components);
     setup_far_field();
     setup_limiter();
@@ -415,9 +459,9 @@ namespace regolith::dg
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   void
-  DGOperator<dim, k>::setup_far_field()
+  DGOperator<dim, k, System>::setup_far_field()
   {
     using namespace dealii;
     far_rho.clear();
@@ -450,16 +494,10 @@ namespace regolith::dg
               for (unsigned int d = 0; d < dim; ++d)
                 point[d] = x[d][v < n_lanes ? v : 0];
               state.vector_value(point, w);
-              double kinetic = 0.;
               for (unsigned int d = 0; d < dim; ++d)
-                {
-                  u_q[d][v] = w[State::first_momentum + d] / w[0];
-                  kinetic += u_q[d][v] * u_q[d][v];
-                }
+                u_q[d][v] = w[State::first_momentum + d] / w[0];
               rho_q[v] = w[State::density];
-              p_q[v] =
-                settings.eos->pressure(w[0],
-                                       w[State::energy] / w[0] - 0.5 * kinetic);
+              p_q[v]   = system.pressure(w.begin());
             }
           far_rho.push_back(rho_q);
           far_p.push_back(p_q);
@@ -496,39 +534,18 @@ namespace regolith::dg
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   void
-  DGOperator<dim, k>::initialize_vector(VectorType &vector) const
+  DGOperator<dim, k, System>::initialize_vector(VectorType &vector) const
   {
     matrix_free.initialize_dof_vector(vector);
   }
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   void
-  DGOperator<dim, k>::evaluate_closure(const unsigned int n,
-                                       const StateTensor *values,
-                                       Number            *pressure,
-                                       Number            *sound_speed) const
-  {
-    for (unsigned int q = 0; q < n; ++q)
-      {
-        rho[q] = values[q][State::density];
-        e[q]   = physics::specific_internal_energy<dim>(values[q]);
-      }
-    settings.eos->pressure_and_sound_speed(n,
-                                           rho.data(),
-                                           e.data(),
-                                           pressure,
-                                           sound_speed);
-  }
-
-
-
-  template <int dim, int k>
-  void
-  DGOperator<dim, k>::compute_rate(const double      time,
+  DGOperator<dim, k, System>::compute_rate(const double      time,
                                    const VectorType &src,
                                    VectorType       &dst) const
   {
@@ -549,9 +566,9 @@ namespace regolith::dg
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   void
-  DGOperator<dim, k>::apply(const double      time,
+  DGOperator<dim, k, System>::apply(const double      time,
                             const VectorType &src,
                             VectorType       &dst) const
   {
@@ -564,9 +581,9 @@ namespace regolith::dg
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   void
-  DGOperator<dim, k>::apply_low_storage_stage(const double      time,
+  DGOperator<dim, k, System>::apply_low_storage_stage(const double      time,
                                               const double      a_dt,
                                               const double      b_dt,
                                               const bool        update_next,
@@ -596,9 +613,9 @@ namespace regolith::dg
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   void
-  DGOperator<dim, k>::local_apply_cell(const MatrixFreeType &,
+  DGOperator<dim, k, System>::local_apply_cell(const MatrixFreeType &,
                                        VectorType       &dst,
                                        const VectorType &src,
                                        const CellRange  &cell_range) const
@@ -607,39 +624,34 @@ namespace regolith::dg
     for (unsigned int cell = cell_range.first; cell < cell_range.second; ++cell)
       {
         phi.reinit(cell);
-        phi.gather_evaluate(src, dealii::EvaluationFlags::values);
+        phi.gather_evaluate(src, cell_evaluation_flags);
         submit_cell_flux(phi);
         // Set, not add: MatrixFree::loop (deal.II 9.4, TaskInfo::loop)
         // processes the cells of each range before the faces of that range,
         // and faces never touch cells of later ranges (its in-cache zeroing
         // of dst relies on the same order). So dst needs no zeroing pass.
-        phi.integrate(dealii::EvaluationFlags::gradients);
+        phi.integrate(cell_integration_flags);
         phi.set_dof_values(dst);
       }
   }
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   void
-  DGOperator<dim, k>::submit_cell_flux(CellEvaluation &phi) const
+  DGOperator<dim, k, System>::submit_cell_flux(CellEvaluation &phi) const
   {
-    // One division per point: u = m / rho, e = rho E / rho - |u|^2 / 2.
     const unsigned int n_q = phi.n_q_points;
-    for (unsigned int q = 0; q < n_q; ++q)
-      {
-        const StateTensor w               = phi.get_value(q);
-        const Number      inverse_density = Number(1.) / w[State::density];
-        Number            u2              = Number();
-        for (unsigned int d = 0; d < dim; ++d)
-          {
-            velocities[q][d] = w[State::first_momentum + d] * inverse_density;
-            u2 += velocities[q][d] * velocities[q][d];
-          }
-        rho[q] = w[State::density];
-        e[q]   = w[State::energy] * inverse_density - Number(0.5) * u2;
-      }
-    settings.eos->pressure(n_q, rho.data(), e.data(), p_m.data());
+    system.volume_closure(
+      n_q, values_of(phi), thermo_m, velocities.data(), p_m.data());
+    if constexpr (System::has_nonconservative_terms)
+      for (unsigned int q = 0; q < n_q; ++q)
+        {
+          const StateTensor w = phi.get_value(q);
+          phi.submit_value(system.nonconservative_coefficients(w, thermo_m, q) *
+                             System::velocity_divergence(w, phi.get_gradient(q)),
+                           q);
+        }
     for (unsigned int q = 0; q < n_q; ++q)
       phi.submit_gradient(physics::euler_flux<dim>(phi.get_value(q),
                                                    velocities[q],
@@ -649,71 +661,64 @@ namespace regolith::dg
 
 
 
-  template <int dim, int k>
-  template <typename Evaluation>
-  void
-  DGOperator<dim, k>::density_and_energy(const Evaluation &phi,
-                                         Number           *density,
-                                         Number           *energy) const
-  {
-    for (unsigned int q = 0; q < phi.n_q_points; ++q)
-      {
-        const StateTensor w = phi.get_value(q);
-        density[q]          = w[State::density];
-        energy[q]           = physics::specific_internal_energy<dim>(w);
-      }
-  }
-
-
-
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   template <typename Submit>
   void
-  DGOperator<dim, k>::interior_face_fluxes(const FaceEvaluation &phi_m,
+  DGOperator<dim, k, System>::interior_face_fluxes(const FaceEvaluation &phi_m,
                                            const FaceEvaluation &phi_p,
                                            const Submit         &submit) const
   {
     const unsigned int n_q = phi_m.n_q_points;
-    density_and_energy(phi_m, rho.data(), e.data());
-    density_and_energy(phi_p, rho_p.data(), e_p.data());
-    settings.eos->pressure_and_sound_speed(n_q,
-                                           rho.data(),
-                                           e.data(),
-                                           p_m.data(),
-                                           c_m.data());
-    settings.eos->pressure_and_sound_speed(n_q,
-                                           rho_p.data(),
-                                           e_p.data(),
-                                           p_p.data(),
-                                           c_p.data());
-    settings.eos->positivity_wave_speed(n_q,
-                                        rho.data(),
-                                        e.data(),
-                                        p_m.data(),
-                                        c_m.data());
-    settings.eos->positivity_wave_speed(n_q,
-                                        rho_p.data(),
-                                        e_p.data(),
-                                        p_p.data(),
-                                        c_p.data());
+    system.closure(n_q, values_of(phi_m), thermo_m, p_m.data(), c_m.data());
+    system.closure(n_q, values_of(phi_p), thermo_p, p_p.data(), c_p.data());
+    system.raise_to_wave_speed_bound(n_q, thermo_m, p_m.data(), c_m.data());
+    system.raise_to_wave_speed_bound(n_q, thermo_p, p_p.data(), c_p.data());
     for (unsigned int q = 0; q < n_q; ++q)
-      submit(q,
-             physics::numerical_flux<dim>(settings.flux,
-                                          phi_m.get_value(q),
-                                          phi_p.get_value(q),
-                                          p_m[q],
-                                          p_p[q],
-                                          c_m[q],
-                                          c_p[q],
-                                          phi_m.get_normal_vector(q)));
+      submit_face_flux(submit,
+                       q,
+                       phi_m.get_value(q),
+                       phi_p.get_value(q),
+                       phi_m.get_normal_vector(q));
   }
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   template <typename Submit>
   void
-  DGOperator<dim, k>::boundary_face_fluxes(const FaceEvaluation            &phi,
+  DGOperator<dim, k, System>::submit_face_flux(
+    const Submit                         &submit,
+    const unsigned int                    q,
+    const StateTensor                    &w_m,
+    const StateTensor                    &w_p,
+    const dealii::Tensor<1, dim, Number> &normal) const
+  {
+    const StateTensor flux = physics::numerical_flux<dim>(
+      settings.flux, w_m, w_p, p_m[q], p_p[q], c_m[q], c_p[q], normal);
+    if constexpr (System::has_nonconservative_terms)
+      {
+        // S div u on the face: half the jump of u.n to each side, times
+        // that side's S (doc/multimaterial.md).
+        const Number half_jump =
+          Number(0.5) *
+          ((physics::velocity<dim>(w_p) - physics::velocity<dim>(w_m)) *
+           normal);
+        submit(q,
+               flux - system.nonconservative_coefficients(w_m, thermo_m, q) *
+                        half_jump,
+               flux + system.nonconservative_coefficients(w_p, thermo_p, q) *
+                        half_jump);
+      }
+    else
+      submit(q, flux, flux);
+  }
+
+
+
+  template <int dim, int k, typename System>
+  template <typename Submit>
+  void
+  DGOperator<dim, k, System>::boundary_face_fluxes(const FaceEvaluation            &phi,
                                            const dealii::types::boundary_id id,
                                            const unsigned int far_field,
                                            const Submit      &submit) const
@@ -723,12 +728,7 @@ namespace regolith::dg
     if (type == BoundaryType::inflow)
       settings.boundaries.inflow_states.at(id)->set_time(evaluation_time);
 
-    density_and_energy(phi, rho.data(), e.data());
-    settings.eos->pressure_and_sound_speed(n_q,
-                                           rho.data(),
-                                           e.data(),
-                                           p_m.data(),
-                                           c_m.data());
+    system.closure(n_q, values_of(phi), thermo_m, p_m.data(), c_m.data());
     if (type == BoundaryType::outflow)
       far_field_ghost_states(phi, far_field);
     else
@@ -738,47 +738,37 @@ namespace regolith::dg
                                      phi.get_value(q),
                                      phi.get_normal_vector(q),
                                      phi.quadrature_point(q));
-    // The wave-speed bounds of both sides; evaluate_closure() overwrites
-    // rho and e with the exterior's.
-    settings.eos->positivity_wave_speed(n_q,
-                                        rho.data(),
-                                        e.data(),
-                                        p_m.data(),
-                                        c_m.data());
-    evaluate_closure(n_q, values_p.data(), p_p.data(), c_p.data());
-    settings.eos->positivity_wave_speed(n_q,
-                                        rho.data(),
-                                        e.data(),
-                                        p_p.data(),
-                                        c_p.data());
+    // The wave-speed bounds of both sides.
+    system.raise_to_wave_speed_bound(n_q, thermo_m, p_m.data(), c_m.data());
+    const StateTensor *exterior = values_p.data();
+    system.closure(
+      n_q,
+      [exterior](const unsigned int q) { return exterior[q]; },
+      thermo_p,
+      p_p.data(),
+      c_p.data());
+    system.raise_to_wave_speed_bound(n_q, thermo_p, p_p.data(), c_p.data());
     for (unsigned int q = 0; q < n_q; ++q)
-      submit(q,
-             physics::numerical_flux<dim>(settings.flux,
-                                          phi.get_value(q),
-                                          values_p[q],
-                                          p_m[q],
-                                          p_p[q],
-                                          c_m[q],
-                                          c_p[q],
-                                          phi.get_normal_vector(q)));
+      submit_face_flux(
+        submit, q, phi.get_value(q), values_p[q], phi.get_normal_vector(q));
   }
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   void
-  DGOperator<dim, k>::far_field_ghost_states(const FaceEvaluation &phi,
+  DGOperator<dim, k, System>::far_field_ghost_states(const FaceEvaluation &phi,
                                              const unsigned int far_field) const
   {
     Assert(far_field != invalid_far_field, dealii::ExcInternalError());
     const unsigned int n_q = phi.n_q_points;
-    // Ghost density and pressure into rho_p and c_p (scratch), ghost
-    // velocity into velocities.
+    // Ghost density, velocity and pressure from the waves, then the rest of
+    // the ghost state from the system.
     for (unsigned int q = 0; q < n_q; ++q)
       {
         const StateTensor w = phi.get_value(q);
         const auto        u = physics::velocity<dim>(w);
-        physics::characteristic_ghost_state<dim>(rho[q],
+        physics::characteristic_ghost_state<dim>(thermo_m.rho[q],
                                                  u,
                                                  p_m[q],
                                                  c_m[q],
@@ -786,44 +776,25 @@ namespace regolith::dg
                                                  far_u[far_field + q],
                                                  far_p[far_field + q],
                                                  phi.get_normal_vector(q),
-                                                 rho_p[q],
+                                                 rho_g[q],
                                                  velocities[q],
-                                                 c_p[q]);
+                                                 p_g[q]);
       }
-    settings.eos->internal_energy(n_q, rho_p.data(), c_p.data(), e_p.data());
-    settings.eos->internal_energy(n_q,
-                                  rho.data(),
-                                  p_m.data(),
-                                  e_ghost_roundtrip.data());
-    const unsigned int n_lanes = Number::size();
-    for (unsigned int q = 0; q < n_q; ++q)
-      {
-        const StateTensor w_m = phi.get_value(q);
-        const Number      e_g = e[q] + (e_p[q] - e_ghost_roundtrip[q]);
-        StateTensor       w_g;
-        w_g[State::density] = rho_p[q];
-        Number kinetic      = Number();
-        for (unsigned int d = 0; d < dim; ++d)
-          {
-            w_g[State::first_momentum + d] = rho_p[q] * velocities[q][d];
-            kinetic += velocities[q][d] * velocities[q][d];
-          }
-        w_g[State::energy] = rho_p[q] * (e_g + Number(0.5) * kinetic);
-        for (unsigned int c = State::energy + 1; c < n_components; ++c)
-          w_g[c] = w_m[c] / w_m[State::density] * rho_p[q];
-        for (unsigned int v = 0; v < n_lanes; ++v)
-          if (!(settings.eos->is_admissible(rho_p[q][v], e_g[v])))
-            for (unsigned int c = 0; c < n_components; ++c)
-              w_g[c][v] = w_m[c][v];
-        values_p[q] = w_g;
-      }
+    system.ghost_states(n_q,
+                        values_of(phi),
+                        thermo_m,
+                        p_m.data(),
+                        rho_g.data(),
+                        velocities.data(),
+                        p_g.data(),
+                        values_p.data());
   }
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   void
-  DGOperator<dim, k>::local_apply_face(const MatrixFreeType &,
+  DGOperator<dim, k, System>::local_apply_face(const MatrixFreeType &,
                                        VectorType       &dst,
                                        const VectorType &src,
                                        const CellRange  &face_range) const
@@ -838,9 +809,11 @@ namespace regolith::dg
         phi_p.gather_evaluate(src, dealii::EvaluationFlags::values);
         interior_face_fluxes(phi_m,
                              phi_p,
-                             [&](const unsigned int q, const StateTensor &f) {
-                               phi_m.submit_value(-f, q);
-                               phi_p.submit_value(f, q);
+                             [&](const unsigned int q,
+                                 const StateTensor &f_m,
+                                 const StateTensor &f_p) {
+                               phi_m.submit_value(-f_m, q);
+                               phi_p.submit_value(f_p, q);
                              });
         phi_m.integrate_scatter(dealii::EvaluationFlags::values, dst);
         phi_p.integrate_scatter(dealii::EvaluationFlags::values, dst);
@@ -849,9 +822,9 @@ namespace regolith::dg
 
 
 
-  template <int dim, int k>
-  typename DGOperator<dim, k>::StateTensor
-  DGOperator<dim, k>::boundary_state(
+  template <int dim, int k, typename System>
+  typename DGOperator<dim, k, System>::StateTensor
+  DGOperator<dim, k, System>::boundary_state(
     const BoundaryType                    type,
     const dealii::types::boundary_id      id,
     const StateTensor                    &w_m,
@@ -887,9 +860,9 @@ namespace regolith::dg
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   void
-  DGOperator<dim, k>::local_apply_boundary_face(
+  DGOperator<dim, k, System>::local_apply_boundary_face(
     const MatrixFreeType &,
     VectorType       &dst,
     const VectorType &src,
@@ -904,7 +877,7 @@ namespace regolith::dg
           phi,
           matrix_free.get_boundary_id(face),
           far_field_of_face[face - matrix_free.n_inner_face_batches()],
-          [&](const unsigned int q, const StateTensor &f) {
+          [&](const unsigned int q, const StateTensor &f, const StateTensor &) {
             phi.submit_value(-f, q);
           });
         phi.integrate_scatter(dealii::EvaluationFlags::values, dst);
@@ -913,9 +886,9 @@ namespace regolith::dg
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   void
-  DGOperator<dim, k>::local_apply_inverse_mass(
+  DGOperator<dim, k, System>::local_apply_inverse_mass(
     const MatrixFreeType &,
     VectorType       &dst,
     const VectorType &src,
@@ -936,9 +909,9 @@ namespace regolith::dg
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   void
-  DGOperator<dim, k>::project(const dealii::Function<dim> &function,
+  DGOperator<dim, k, System>::project(const dealii::Function<dim> &function,
                               VectorType                  &dst) const
   {
     MassEvaluation phi(matrix_free, 0, 1);
@@ -973,9 +946,9 @@ namespace regolith::dg
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   double
-  DGOperator<dim, k>::compute_time_step(const VectorType         &solution,
+  DGOperator<dim, k, System>::compute_time_step(const VectorType         &solution,
                                         const double              courant,
                                         AdmissibilityReport<dim> &report) const
   {
@@ -991,27 +964,22 @@ namespace regolith::dg
         positivity_points.evaluate(n_components,
                                    phi.begin_dof_values(),
                                    point_values.data());
-        // Density, velocity, internal energy, then one EOS call for all
-        // points of the batch.
+        // Velocity, then the closure for all points of the batch.
+        const Number *values = point_values.data();
+        const auto    state  = [values](const unsigned int q) {
+          StateTensor w;
+          for (unsigned int c = 0; c < n_components; ++c)
+            w[c] = values[c * n_p + q];
+          return w;
+        };
         for (unsigned int q = 0; q < n_p; ++q)
-          {
-            StateTensor w;
-            for (unsigned int c = 0; c < n_components; ++c)
-              w[c] = point_values[c * n_p + q];
-            point_rho[q] = w[State::density];
-            point_e[q]   = physics::specific_internal_energy<dim>(w);
-            point_u[q]   = physics::velocity<dim>(w);
-          }
-        settings.eos->pressure_and_sound_speed(n_p,
-                                               point_rho.data(),
-                                               point_e.data(),
-                                               point_p.data(),
-                                               point_c.data());
-        settings.eos->positivity_wave_speed(n_p,
-                                            point_rho.data(),
-                                            point_e.data(),
-                                            point_p.data(),
-                                            point_c.data());
+          point_u[q] = physics::velocity<dim>(state(q));
+        system.closure(
+          n_p, state, point_thermo, point_p.data(), point_c.data());
+        system.raise_to_wave_speed_bound(n_p,
+                                         point_thermo,
+                                         point_p.data(),
+                                         point_c.data());
 
         // Inverse Jacobian of the (affine) cell; the rate per direction d is
         // |(J^{-1} u)_d| + c |row_d(J^{-1})|.
@@ -1041,13 +1009,16 @@ namespace regolith::dg
             for (unsigned int v = 0; v < n_lanes; ++v)
               {
                 max_rate             = std::max(max_rate, rate[v]);
-                const double density = point_rho[q][v];
-                const double energy  = point_e[q][v];
-                const bool   good =
-                  settings.eos->is_admissible(density, energy) &&
-                  std::isfinite(rate[v]);
+                const double density = point_thermo.rho[q][v];
+                const double energy  = point_thermo.e[q][v];
+                double       w[n_components];
+                for (unsigned int c = 0; c < n_components; ++c)
+                  w[c] = values[c * n_p + q][v];
+                const bool good = system.is_admissible(w, density, energy) &&
+                                  std::isfinite(rate[v]);
                 if (!good && report.admissible)
                   {
+                    report.state.assign(w, w + n_components);
                     report.admissible      = false;
                     report.position        = point_location(cell, v, q);
                     report.density         = density;
@@ -1071,9 +1042,53 @@ namespace regolith::dg
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
+  void
+  DGOperator<dim, k, System>::relax(VectorType &solution) const
+  {
+    if constexpr (System::has_relaxation)
+      {
+        // At the k + 1 Gauss points, where the basis change is exact both
+        // ways: values, the system's pointwise update, back to the basis.
+        MassEvaluation phi(matrix_free, 0, 1);
+        dealii::MatrixFreeOperators::
+          CellwiseInverseMassMatrix<dim, k, n_components, double, Number>
+            inverse(phi);
+        for (unsigned int cell = 0; cell < matrix_free.n_cell_batches();
+             ++cell)
+          {
+            phi.reinit(cell);
+            phi.read_dof_values(solution);
+            phi.evaluate(dealii::EvaluationFlags::values);
+            const unsigned int n_q = phi.n_q_points;
+            for (unsigned int q = 0; q < n_q; ++q)
+              values_m[q] = phi.get_value(q);
+            // Lanes without a cell repeat the first one: no garbage in the
+            // iterations.
+            const unsigned int n_lanes =
+              matrix_free.n_active_entries_per_cell_batch(cell);
+            for (unsigned int q = 0; q < n_q; ++q)
+              for (unsigned int c = 0; c < n_components; ++c)
+                for (unsigned int v = n_lanes; v < Number::size(); ++v)
+                  values_m[q][c][v] = values_m[q][c][0];
+            system.relax(n_q, values_m.data());
+            for (unsigned int q = 0; q < n_q; ++q)
+              phi.submit_dof_value(values_m[q], q);
+            inverse.transform_from_q_points_to_basis(n_components,
+                                                     phi.begin_dof_values(),
+                                                     phi.begin_dof_values());
+            phi.set_dof_values(solution);
+          }
+      }
+    else
+      (void)solution;
+  }
+
+
+
+  template <int dim, int k, typename System>
   dealii::Point<dim>
-  DGOperator<dim, k>::point_location(const unsigned int cell,
+  DGOperator<dim, k, System>::point_location(const unsigned int cell,
                                      const unsigned int lane,
                                      const unsigned int point) const
   {
@@ -1112,9 +1127,9 @@ namespace regolith::dg
 
 
 
-  template <int dim, int k>
+  template <int dim, int k, typename System>
   SolutionIntegrals<dim>
-  DGOperator<dim, k>::compute_integrals(const VectorType &solution) const
+  DGOperator<dim, k, System>::compute_integrals(const VectorType &solution) const
   {
     CellEvaluation phi(matrix_free);
     double         sums[n_components] = {};
@@ -1129,7 +1144,7 @@ namespace regolith::dg
         const unsigned int n_q = phi.n_q_points;
         for (unsigned int q = 0; q < n_q; ++q)
           values_m[q] = phi.get_value(q);
-        evaluate_closure(n_q, values_m.data(), p_m.data(), c_m.data());
+        system.closure(n_q, values_of(phi), thermo_m, p_m.data(), c_m.data());
         const unsigned int n_lanes =
           matrix_free.n_active_entries_per_cell_batch(cell);
         for (unsigned int q = 0; q < n_q; ++q)
@@ -1156,6 +1171,7 @@ namespace regolith::dg
     for (unsigned int d = 0; d < dim; ++d)
       result.momentum[d] = sums[State::first_momentum + d];
     result.energy       = sums[State::energy];
+    result.component_integrals.assign(sums, sums + n_components);
     result.min_density  = dealii::Utilities::MPI::min(min_rho, comm);
     result.max_density  = dealii::Utilities::MPI::max(max_rho, comm);
     result.min_pressure = dealii::Utilities::MPI::min(min_p, comm);
@@ -1168,6 +1184,18 @@ namespace regolith::dg
   std::unique_ptr<DGOperatorBase<dim>>
   make_dg_operator(const OperatorSettings<dim> &settings)
   {
-    return std::make_unique<DGOperator<dim, k>>(settings);
+    return std::make_unique<DGOperator<dim, k>>(
+      settings, physics::EulerSystem<dim>(settings.eos));
+  }
+
+
+  template <int dim, int k, int n_materials>
+  std::unique_ptr<DGOperatorBase<dim>>
+  make_multimaterial_operator(const OperatorSettings<dim> &settings)
+  {
+    return std::make_unique<
+      DGOperator<dim, k, physics::MultiMaterialSystem<dim, n_materials>>>(
+      settings,
+      physics::MultiMaterialSystem<dim, n_materials>(settings.materials));
   }
 } // namespace regolith::dg

@@ -15,6 +15,7 @@
 #include <regolith/postprocess/field_output.h>
 #include <regolith/postprocess/line_probe.h>
 #include <regolith/problem/flow_problem.h>
+#include <regolith/problem/material_regions.h>
 
 #include <string>
 
@@ -54,10 +55,31 @@ namespace regolith::drivers
     execute(const std::string &directory, unsigned int study_levels) const;
 
   private:
+    /// dim + 2, or the components of the multi-material system.
+    unsigned int
+    n_components() const
+    {
+      return regions.n_materials() > 0 ? regions.n_components() : dim + 2;
+    }
+
+    /// The initial state of a multi-material run, relaxed and limited.
+    void
+    set_multimaterial_state(const dealii::Mapping<dim>    &mapping,
+                            const dealii::DoFHandler<dim> &dof_handler,
+                            const dg::DGOperatorBase<dim> &op,
+                            dg::VectorType                &solution) const
+    {
+      regions.interpolate(mapping, dof_handler, solution);
+      op.relax(solution);
+      op.limit(solution);
+    }
+
     MPI_Comm                                    comm;
     std::shared_ptr<const eos::EquationOfState> eos;
     mesh::BoxGeometry<dim>                      geometry;
     problem::FlowProblem<dim>                   problem;
+    /// The materials of a multi-material run (none: one material, eos).
+    problem::MaterialRegions<dim>               regions;
     postprocess::LineProbe<dim>                 line_probe;
 
     unsigned int           degree;

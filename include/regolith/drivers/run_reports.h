@@ -33,7 +33,8 @@ namespace regolith::drivers
   describe_inadmissible_state(const dg::AdmissibilityReport<dim> &report,
                               MPI_Comm                            comm,
                               unsigned int                        step,
-                              double                              time);
+                              double                              time,
+                              const std::vector<std::string>     &names = {});
 
   std::vector<std::string>
   format_conservation(const RunResult &result, int dim);

@@ -81,6 +81,12 @@ namespace regolith::eos
     virtual double
     minimum_internal_energy(double rho) const = 0;
 
+    /// The same at @p n batched densities (one virtual call per batch).
+    virtual void
+    minimum_internal_energy(unsigned int            n,
+                            const VectorizedNumber *rho,
+                            VectorizedNumber       *e_min) const = 0;
+
     /**
      * Raises the sound speeds @p c of @p n states to
      * \f$\max(c, |p| / (\rho\sqrt{2(e - e_{min}(\rho))}))\f$, a speed
@@ -262,6 +268,16 @@ namespace regolith::eos
     minimum_internal_energy(const double rho) const override
     {
       return Model::minimum_internal_energy(rho);
+    }
+
+    void
+    minimum_internal_energy(const unsigned int      n,
+                            const VectorizedNumber *rho,
+                            VectorizedNumber       *e_min) const override
+    {
+      for (unsigned int i = 0; i < n; ++i)
+        for (unsigned int v = 0; v < VectorizedNumber::size(); ++v)
+          e_min[i][v] = Model::minimum_internal_energy(rho[i][v]);
     }
 
     void

@@ -102,7 +102,8 @@ namespace regolith::io
                  const std::array<bool, dim>  &periodic,
                  unsigned int                  degree,
                  MPI_Comm                      comm,
-                 bool                          may_write);
+                 bool                          may_write,
+                 unsigned int                  n_components = dim + 2);
 
     bool
     resuming() const
@@ -192,6 +193,7 @@ namespace regolith::io
     mesh::BoxGeometry<dim> geometry;
     std::array<bool, dim>  periodic;
     unsigned int           degree;
+    unsigned int           n_components;
     MPI_Comm               comm;
     bool                   may_write;
 

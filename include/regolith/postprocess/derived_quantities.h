@@ -5,6 +5,7 @@
 #include <deal.II/numerics/data_postprocessor.h>
 
 #include <regolith/eos/equation_of_state.h>
+#include <regolith/physics/multimaterial_layout.h>
 
 #include <memory>
 
@@ -14,13 +15,18 @@ namespace regolith::postprocess
    * Fields derived from the conserved state for visualization: density,
    * velocity, pressure, specific internal energy, sound speed, Mach number
    * and temperature (NaN where the EOS defines none), one EOS call per
-   * patch.
+   * patch. With several materials: the mixture's density, velocity,
+   * pressure, internal energy, frozen sound speed and Mach number (its
+   * temperature is NaN), then per material its volume fraction, density,
+   * pressure and temperature.
    */
   template <int dim>
   class DerivedQuantities : public dealii::DataPostprocessor<dim>
   {
   public:
-    explicit DerivedQuantities(std::shared_ptr<const eos::EquationOfState> eos);
+    explicit DerivedQuantities(
+      std::shared_ptr<const eos::EquationOfState>  eos,
+      std::shared_ptr<const physics::MaterialList> materials = nullptr);
 
     void
     evaluate_vector_field(
@@ -38,6 +44,12 @@ namespace regolith::postprocess
     get_needed_update_flags() const override;
 
   private:
-    std::shared_ptr<const eos::EquationOfState> eos;
+    std::shared_ptr<const eos::EquationOfState>  eos;
+    std::shared_ptr<const physics::MaterialList> materials;
+
+    void
+    evaluate_materials(
+      const dealii::DataPostprocessorInputs::Vector<dim> &inputs,
+      std::vector<dealii::Vector<double>>                &computed) const;
   };
 } // namespace regolith::postprocess

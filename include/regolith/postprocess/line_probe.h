@@ -9,6 +9,7 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/mapping.h>
 
+#include <regolith/physics/multimaterial_layout.h>
 #include <regolith/dg/dg_operator.h>
 
 #include <string>
@@ -47,13 +48,19 @@ namespace regolith::postprocess
       return !points.empty();
     }
 
-    /// Evaluates (collective) and, on rank 0, writes the CSV file.
+    /**
+     * Evaluates (collective) and, on rank 0, writes the CSV file: x, y, z,
+     * density, velocity, pressure and, with @p materials (a multi-material
+     * state), the mixture pressure and each material's volume fraction,
+     * density and pressure.
+     */
     void
     write(const dealii::Mapping<dim>    &mapping,
           const dealii::DoFHandler<dim> &dof_handler,
           const dg::VectorType          &solution,
           const eos::EquationOfState    &eos,
-          const std::string             &file_name) const;
+          const std::string             &file_name,
+          const physics::MaterialList   *materials = nullptr) const;
 
     std::vector<dealii::Point<dim>> points;
   };

@@ -25,9 +25,12 @@ namespace regolith::postprocess
   public:
     /// Starts the file, or, if @p resume_size > 0, keeps its first
     /// @p resume_size bytes (the rows up to a checkpoint) and appends.
-    StatisticsFile(const std::string &file_name,
-                   MPI_Comm           comm,
-                   std::uintmax_t     resume_size = 0);
+    /// With @p materials (a multi-material run), each material's mass and
+    /// volume follow the common columns.
+    StatisticsFile(const std::string              &file_name,
+                   MPI_Comm                        comm,
+                   std::uintmax_t                  resume_size = 0,
+                   const std::vector<std::string> &materials   = {});
 
     void
     write(unsigned int                      step,
@@ -42,6 +45,7 @@ namespace regolith::postprocess
     size() const;
 
   private:
+    unsigned int n_materials = 0;
     std::string   file_name;
     std::ofstream out;
   };

@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#pragma once
+
+#include <regolith/eos/equation_of_state.h>
+
+#include <algorithm>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace regolith::physics
+{
+  /// The materials of a multi-material run: names and equations of state.
+  struct MaterialList
+  {
+    std::vector<std::string>                                 names;
+    std::vector<std::shared_ptr<const eos::EquationOfState>> eos;
+    /// Floor of the volume fractions (Multi-material/Minimum volume
+    /// fraction).
+    double minimum_volume_fraction = 1e-8;
+    /// Pressure relaxation stops at max |p_k - p*| / (rho_k c_k^2) below
+    /// this.
+    double       relaxation_tolerance      = 1e-8;
+    unsigned int max_relaxation_iterations = 50;
+
+    unsigned int
+    size() const
+    {
+      return names.size();
+    }
+  };
+
+
+  /**
+   * Where the quantities of material m sit in the state of the
+   * multi-material system with n materials in dimension dim
+   * (MultiMaterialSystem): after (rho, rho u, rho E) come the n partial
+   * densities, the n partial energies and the n volume fractions.
+   */
+  struct MultiMaterialLayout
+  {
+    unsigned int dim, n_materials;
+
+    unsigned int
+    partial_density(const unsigned int m) const
+    {
+      return dim + 2 + m;
+    }
+    unsigned int
+    partial_energy(const unsigned int m) const
+    {
+      return dim + 2 + n_materials + m;
+    }
+    unsigned int
+    volume_fraction(const unsigned int m) const
+    {
+      return dim + 2 + 2 * n_materials + m;
+    }
+    unsigned int
+    n_components() const
+    {
+      return dim + 2 + 3 * n_materials;
+    }
+  };
+
+
+  /// Volume fraction, density and specific internal energy of material @p m
+  /// in the state @p w (zero density where the material is absent).
+  struct MaterialPointState
+  {
+    double volume_fraction = 0., density = 0., internal_energy = 0.;
+  };
+
+  inline MaterialPointState
+  material_state(const MultiMaterialLayout &layout,
+                 const unsigned int         m,
+                 const double              *w)
+  {
+    MaterialPointState s;
+    s.volume_fraction = w[layout.volume_fraction(m)];
+    const double mass = w[layout.partial_density(m)];
+    if (mass > 0. && s.volume_fraction > 0.)
+      {
+        s.density         = mass / s.volume_fraction;
+        s.internal_energy = w[layout.partial_energy(m)] / mass;
+      }
+    return s;
+  }
+
+  /// Mixture pressure sum a_k p_k / sum a_k over the materials present
+  /// (a_k >= 100 a_min, as MultiMaterialSystem::present_fraction()).
+  inline double
+  mixture_pressure(const MaterialList        &materials,
+                   const MultiMaterialLayout &layout,
+                   const double              *w)
+  {
+    double p = 0., a = 0.;
+    for (unsigned int m = 0; m < layout.n_materials; ++m)
+      {
+        const MaterialPointState s = material_state(layout, m, w);
+        if (s.density > 0. &&
+            s.volume_fraction >= 100. * materials.minimum_volume_fraction)
+          {
+            p += s.volume_fraction *
+                 materials.eos[m]->pressure(s.density, s.internal_energy);
+            a += s.volume_fraction;
+          }
+      }
+    return a > 0. ? p / a : 0.;
+  }
+} // namespace regolith::physics

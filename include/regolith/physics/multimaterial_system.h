@@ -1,0 +1,522 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#pragma once
+
+#include <deal.II/base/aligned_vector.h>
+#include <deal.II/base/tensor.h>
+
+#include <regolith/base/number_types.h>
+#include <regolith/eos/equation_of_state.h>
+#include <regolith/physics/conserved_state.h>
+#include <regolith/physics/multimaterial_layout.h>
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace regolith::physics
+{
+  /**
+   * Non-equilibrium-pressure diffuse-interface model of N materials with
+   * one velocity (the six-equation model of Saurel, Petitpas & Berry 2009,
+   * JCP 228:1678, with per-material internal energies and the mixture total
+   * energy), as a system description for dg::DGOperator. Components:
+   *
+   *   w = (rho, rho u, rho E, a_k rho_k, a_k rho_k e_k, a_k),  k = 1..N,
+   *
+   * with rho = sum a_k rho_k, rho E the mixture total energy (conservative),
+   * and per material k the volume fraction a_k, partial density a_k rho_k
+   * and partial internal energy a_k rho_k e_k. Without relaxation,
+   *
+   *   d(a_k)/dt            + div(a_k u)            =  a_k div u,
+   *   d(a_k rho_k)/dt      + div(a_k rho_k u)      =  0,
+   *   d(a_k rho_k e_k)/dt  + div(a_k rho_k e_k u)  = -a_k p_k div u,
+   *
+   * and the mixture Euler equations with p = sum a_k p_k(rho_k, e_k). The
+   * non-conservative products are S(w) div u with S = (a_k, -a_k p_k) on
+   * their components: in the volume with div u from the gradients of the
+   * state, on faces as the jump of u.n with the mean of S of both sides,
+   * half to each side. A uniform u and p across an interface is then
+   * advected by a linear operator: it stays uniform to round-off (Abgrall
+   * 1996). relax() drives the pressures to equilibrium (the seed paper's
+   * A7) and resets the material energies to the mixture energy.
+   */
+  template <int dim, int n_materials_>
+  class MultiMaterialSystem
+  {
+  public:
+    static constexpr unsigned int n_materials = n_materials_;
+    using State                               = ConservedState<dim>;
+    static constexpr unsigned int first_partial_density = dim + 2;
+    static constexpr unsigned int first_partial_energy =
+      first_partial_density + n_materials;
+    static constexpr unsigned int first_volume_fraction =
+      first_partial_energy + n_materials;
+    static constexpr unsigned int n_components =
+      first_volume_fraction + n_materials;
+    static constexpr bool has_nonconservative_terms = true;
+    static constexpr bool has_relaxation            = true;
+    using Number                                    = VectorizedNumber;
+    using StateTensor = dealii::Tensor<1, n_components, Number>;
+    using Velocity    = dealii::Tensor<1, dim, Number>;
+
+    /// Per point of a batch: mixture density and internal energy, and each
+    /// material's density, energy, pressure and sound speed.
+    struct Thermodynamics
+    {
+      dealii::AlignedVector<Number> rho, e, p;
+      /// Per material: density, energy, pressure, sound speed, mass
+      /// fraction, and 1 where it is present (a_k >= present_fraction()).
+      std::array<dealii::AlignedVector<Number>, n_materials> rho_k, e_k, p_k,
+        c_k, y_k, present;
+
+      void
+      resize(const unsigned int n)
+      {
+        rho.resize(n);
+        e.resize(n);
+        p.resize(n);
+        for (unsigned int m = 0; m < n_materials; ++m)
+          for (auto *v :
+               {&rho_k[m], &e_k[m], &p_k[m], &c_k[m], &y_k[m], &present[m]})
+            v->resize(n);
+      }
+    };
+
+    explicit MultiMaterialSystem(const MaterialList &materials)
+      : materials(materials)
+    {
+      AssertDimension(materials.eos.size(), n_materials);
+    }
+
+    std::vector<std::string>
+    component_names() const
+    {
+      std::vector<std::string> names(dim + 2, "momentum");
+      names.front()   = "density";
+      names[dim + 1]  = "energy";
+      for (const std::string prefix :
+           {"partial_density_", "partial_energy_", "volume_fraction_"})
+        for (unsigned int m = 0; m < n_materials; ++m)
+          names.push_back(prefix + materials.names[m]);
+      return names;
+    }
+
+    const MaterialList &
+    material_list() const
+    {
+      return materials;
+    }
+
+    /// Volume fraction from which a material takes part in the mixture's
+    /// pressure, sound speed, admissibility and relaxation: below it, a
+    /// material is a trace whose density and energy are ratios of
+    /// round-off-sized numbers (100 times the floor a_min).
+    double
+    present_fraction() const
+    {
+      return 100. * materials.minimum_volume_fraction;
+    }
+
+    void
+    reserve(const unsigned int n) const
+    {
+      e_ghost.resize(n);
+      e_roundtrip.resize(n);
+      rho_ghost.resize(n);
+      p_ghost.resize(n);
+    }
+
+    /// Velocity and mixture pressure for the volume flux.
+    template <typename Values>
+    void
+    volume_closure(const unsigned int n,
+                   const Values      &w,
+                   Thermodynamics    &thermo,
+                   Velocity          *u,
+                   Number            *p) const
+    {
+      for (unsigned int q = 0; q < n; ++q)
+        u[q] = velocity<dim>(w(q));
+      material_states(n, w, thermo);
+      for (unsigned int m = 0; m < n_materials; ++m)
+        materials.eos[m]->pressure(n,
+                                   thermo.rho_k[m].data(),
+                                   thermo.e_k[m].data(),
+                                   thermo.p_k[m].data());
+      mixture_pressure(n, w, thermo, p);
+    }
+
+    /// Mixture pressure and frozen sound speed sqrt(sum Y_k c_k^2).
+    template <typename Values>
+    void
+    closure(const unsigned int n,
+            const Values      &w,
+            Thermodynamics    &thermo,
+            Number            *p,
+            Number            *c) const
+    {
+      material_states(n, w, thermo);
+      for (unsigned int m = 0; m < n_materials; ++m)
+        materials.eos[m]->pressure_and_sound_speed(n,
+                                                   thermo.rho_k[m].data(),
+                                                   thermo.e_k[m].data(),
+                                                   thermo.p_k[m].data(),
+                                                   thermo.c_k[m].data());
+      mixture_pressure(n, w, thermo, p);
+      frozen_sound_speed(n, thermo, c);
+      for (unsigned int q = 0; q < n; ++q)
+        {
+          thermo.rho[q] = w(q)[State::density];
+          thermo.e[q]   = specific_internal_energy<dim>(w(q));
+        }
+    }
+
+    /// Each material's sound speed raised to its EOS's wave-speed bound,
+    /// then the frozen mixture speed of those (frozen_sound_speed()).
+    void
+    raise_to_wave_speed_bound(unsigned int n,
+                              Thermodynamics &thermo,
+                              const Number *,
+                              Number *c) const;
+
+    /// S(w) of the non-conservative products S div u.
+    StateTensor
+    nonconservative_coefficients(const StateTensor    &w,
+                                 const Thermodynamics &thermo,
+                                 const unsigned int    q) const
+    {
+      StateTensor s;
+      for (unsigned int m = 0; m < n_materials; ++m)
+        {
+          s[first_volume_fraction + m] = w[first_volume_fraction + m];
+          // A trace (absent) material does its volume work at the mixture
+          // pressure: its own state is not resolved.
+          const Number p = dealii::compare_and_apply_mask<
+            dealii::SIMDComparison::equal>(thermo.present[m][q],
+                                           Number(1.),
+                                           thermo.p_k[m][q],
+                                           thermo.p[q]);
+          s[first_partial_energy + m] = -w[first_volume_fraction + m] * p;
+        }
+      return s;
+    }
+
+    /// div u at a point from the state and its gradient:
+    /// sum_d (d_d m_d - u_d d_d rho) / rho.
+    static Number
+    velocity_divergence(
+      const StateTensor                                        &w,
+      const dealii::Tensor<1, n_components, dealii::Tensor<1, dim, Number>>
+        &grad_w)
+    {
+      const Number inverse_density = Number(1.) / w[State::density];
+      Number       div             = Number();
+      for (unsigned int d = 0; d < dim; ++d)
+        div += grad_w[State::first_momentum + d][d] -
+               w[State::first_momentum + d] * inverse_density *
+                 grad_w[State::density][d];
+      return div * inverse_density;
+    }
+
+    /**
+     * Ghost states of a characteristic boundary from the ghost density,
+     * velocity and pressure: volume and mass fractions of the interior,
+     * each material's energy e_k + (e_k(rho_k g, p_k + p_g - p) -
+     * e_k(rho_k, p_k)), so that a uniform state equal to the far field is
+     * its own ghost; the interior state in lanes where a material's ghost
+     * would be inadmissible.
+     */
+    template <typename Values>
+    void
+    ghost_states(const unsigned int    n,
+                 const Values         &w_m,
+                 const Thermodynamics &thermo,
+                 const Number         *p_m,
+                 Number               *rho_g,
+                 const Velocity       *u_g,
+                 Number               *p_g,
+                 StateTensor          *w_g) const
+    {
+      for (unsigned int q = 0; q < n; ++q)
+        {
+          const StateTensor w_q = w_m(q);
+          StateTensor       w;
+          w[State::density] = rho_g[q];
+          Number kinetic    = Number();
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              w[State::first_momentum + d] = rho_g[q] * u_g[q][d];
+              kinetic += u_g[q][d] * u_g[q][d];
+            }
+          w[State::energy] = Number(0.5) * rho_g[q] * kinetic;
+          w_g[q]           = w;
+        }
+      std::array<bool, n_simd_lanes> bad{};
+      for (unsigned int m = 0; m < n_materials; ++m)
+        {
+          for (unsigned int q = 0; q < n; ++q)
+            {
+              rho_ghost[q] = thermo.rho_k[m][q] * rho_g[q] / thermo.rho[q];
+              p_ghost[q]   = thermo.p_k[m][q] + (p_g[q] - p_m[q]);
+            }
+          materials.eos[m]->internal_energy(n,
+                                            rho_ghost.data(),
+                                            p_ghost.data(),
+                                            e_ghost.data());
+          materials.eos[m]->internal_energy(n,
+                                            thermo.rho_k[m].data(),
+                                            thermo.p_k[m].data(),
+                                            e_roundtrip.data());
+          for (unsigned int q = 0; q < n; ++q)
+            {
+              const StateTensor w_q = w_m(q);
+              const Number      y   = w_q[first_partial_density + m] /
+                                 w_q[State::density];
+              const Number e_k = thermo.e_k[m][q] + (e_ghost[q] - e_roundtrip[q]);
+              StateTensor &w   = w_g[q];
+              w[first_volume_fraction + m] = w_q[first_volume_fraction + m];
+              w[first_partial_density + m] = y * rho_g[q];
+              w[first_partial_energy + m]  = y * rho_g[q] * e_k;
+              w[State::energy] += y * rho_g[q] * e_k;
+              for (unsigned int v = 0; v < n_simd_lanes; ++v)
+                if (!(e_k[v] > materials.eos[m]->minimum_internal_energy(
+                                 rho_ghost[q][v])))
+                  bad[v] = true;
+            }
+        }
+      for (unsigned int q = 0; q < n; ++q)
+        {
+          const StateTensor w_q = w_m(q);
+          for (unsigned int v = 0; v < n_simd_lanes; ++v)
+            if (bad[v])
+              for (unsigned int c = 0; c < n_components; ++c)
+                w_g[q][c][v] = w_q[c][v];
+        }
+    }
+
+    // Pointwise functions of one state (double[n_components]).
+
+    static double
+    internal_energy(const double *w)
+    {
+      double m2 = 0.;
+      for (unsigned int d = 0; d < dim; ++d)
+        m2 += w[1 + d] * w[1 + d];
+      return (w[dim + 1] - 0.5 * m2 / w[0]) / w[0];
+    }
+
+    /// Mixture pressure sum a_k p_k / sum a_k.
+    double
+    pressure(const double *w) const
+    {
+      return physics::mixture_pressure(materials, {dim, n_materials}, w);
+    }
+
+    /**
+     * Admissible: rho > 0, mixture internal energy finite, every volume
+     * fraction >= 0 and partial density >= 0, and every material present
+     * (a_k rho_k > 0) in its EOS's admissible set.
+     */
+    bool
+    is_admissible(const double *w) const
+    {
+      if (!(w[0] > 0.) || !std::isfinite(internal_energy(w)))
+        return false;
+      for (unsigned int m = 0; m < n_materials; ++m)
+        {
+          const double a_k = w[first_volume_fraction + m];
+          const double m_k = w[first_partial_density + m];
+          if (!std::isfinite(a_k) || !std::isfinite(m_k) ||
+              !std::isfinite(w[first_partial_energy + m]))
+            return false;
+          if (a_k >= present_fraction() &&
+              (!(m_k > 0.) ||
+               !materials.eos[m]->is_admissible(
+                 m_k / a_k, w[first_partial_energy + m] / m_k)))
+            return false;
+        }
+      return true;
+    }
+
+    bool
+    is_admissible(const double *w, double, double) const
+    {
+      return is_admissible(w);
+    }
+
+    /// Per material: the limiter's distance from e_min at the mean.
+    std::array<double, n_materials>
+    admissibility_margin(const double *w_mean) const
+    {
+      std::array<double, n_materials> margin{};
+      for (unsigned int m = 0; m < n_materials; ++m)
+        {
+          const double a_k = w_mean[first_volume_fraction + m];
+          const double m_k = w_mean[first_partial_density + m];
+          if (m_k > 0. && a_k >= present_fraction())
+            margin[m] =
+              1e-10 *
+              std::abs(w_mean[first_partial_energy + m] / m_k -
+                       materials.eos[m]->minimum_internal_energy(m_k / a_k));
+        }
+      return margin;
+    }
+
+    bool
+    is_inside(const double *w, const std::array<double, n_materials> &margin)
+      const
+    {
+      for (unsigned int m = 0; m < n_materials; ++m)
+        {
+          const double a_k = w[first_volume_fraction + m];
+          const double m_k = w[first_partial_density + m];
+          if (!(a_k >= present_fraction()))
+            continue;
+          if (!(m_k > 0.) ||
+              !(w[first_partial_energy + m] / m_k >
+                materials.eos[m]->minimum_internal_energy(m_k / a_k) +
+                  margin[m]))
+            return false;
+        }
+      return true;
+    }
+
+    /**
+     * Largest t in [0, 1] keeping a_k >= a_min and a_k rho_k >= a_min
+     * times the mean's material density at the point w_mean + t (w -
+     * w_mean) (bounds linear in the state; the mean satisfies them or
+     * nothing is done).
+     */
+    double
+    linear_bounds_factor(const double *w_mean, const double *w) const
+    {
+      const double a_min = materials.minimum_volume_fraction;
+      double       t     = 1.;
+      for (unsigned int m = 0; m < n_materials; ++m)
+        {
+          const unsigned int ia = first_volume_fraction + m,
+                             ir = first_partial_density + m;
+          const double lower_a = a_min;
+          if (w[ia] < lower_a && w_mean[ia] > lower_a)
+            t = std::min(t, (w_mean[ia] - lower_a) / (w_mean[ia] - w[ia]));
+          const double lower_r =
+            w_mean[ia] > 0. ? a_min * w_mean[ir] / w_mean[ia] : 0.;
+          if (w[ir] < lower_r && w_mean[ir] > lower_r)
+            t = std::min(t, (w_mean[ir] - lower_r) / (w_mean[ir] - w[ir]));
+        }
+      return t;
+    }
+
+    /// rho p (mixture) at @p n points of one cell, for the shock indicator.
+    void
+    indicator_quantity(const unsigned int n,
+                       const double      *states,
+                       double            *rho,
+                       double            *,
+                       double            *p,
+                       double            *) const
+    {
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          const double *w = states + i * n_components;
+          rho[i]          = w[0];
+          p[i]            = w[0] * pressure(w);
+        }
+    }
+
+    /**
+     * Pressure relaxation and energy reset at @p n points (the seed paper's
+     * A7, iterated to equilibrium): the material energies are first scaled
+     * to the mixture energy rho E - |m|^2/(2 rho) (shared in proportion to
+     * a_k / (rho_k Gamma_k), so that all pressures move alike); then
+     * repeatedly p* = sum(a_k p_k/K_k) / sum(a_k/K_k), K_k = rho_k c_k^2,
+     * da_k = a_k (p_k - p*)/K_k, and d(a_k rho_k e_k) = -p* da_k, until
+     * |p_k - p*| <= tolerance (|p*| + K), or the iteration limit. Mass,
+     * the sum of the a_k and the mixture energy are kept exactly; each step
+     * is damped to keep a_k >= a_min.
+     */
+    void
+    relax(const unsigned int n, StateTensor *w) const;
+
+  private:
+    /// rho_k and e_k of each material at the points (guarded divisions).
+    template <typename Values>
+    void
+    material_states(const unsigned int n,
+                    const Values      &w,
+                    Thermodynamics    &thermo) const
+    {
+      const Number tiny(1e-300);
+      for (unsigned int q = 0; q < n; ++q)
+        {
+          const StateTensor w_q = w(q);
+          for (unsigned int m = 0; m < n_materials; ++m)
+            {
+              const Number a_k =
+                std::max(w_q[first_volume_fraction + m], tiny);
+              const Number m_k =
+                std::max(w_q[first_partial_density + m], tiny);
+              thermo.rho_k[m][q] = m_k / a_k;
+              thermo.e_k[m][q]   = w_q[first_partial_energy + m] / m_k;
+              thermo.y_k[m][q] =
+                std::max(w_q[first_partial_density + m], Number()) /
+                w_q[State::density];
+              thermo.present[m][q] = dealii::compare_and_apply_mask<
+                dealii::SIMDComparison::greater_than_or_equal>(
+                w_q[first_volume_fraction + m],
+                Number(present_fraction()),
+                Number(1.),
+                Number(0.));
+            }
+        }
+    }
+
+    template <typename Values>
+    void
+    mixture_pressure(const unsigned int n,
+                     const Values      &w,
+                     Thermodynamics    &thermo,
+                     Number            *p) const
+    {
+      for (unsigned int q = 0; q < n; ++q)
+        {
+          const StateTensor w_q = w(q);
+          Number            sum = Number(), a = Number();
+          for (unsigned int m = 0; m < n_materials; ++m)
+            {
+              const Number a_k =
+                w_q[first_volume_fraction + m] * thermo.present[m][q];
+              // (a_k p_k would be NaN for an absent material with a NaN
+              // pressure even with a_k = 0.)
+              sum += dealii::compare_and_apply_mask<
+                dealii::SIMDComparison::equal>(thermo.present[m][q],
+                                               Number(1.),
+                                               a_k * thermo.p_k[m][q],
+                                               Number());
+              a += a_k;
+            }
+          p[q]        = sum / a;
+          thermo.p[q] = p[q];
+        }
+    }
+
+    /// sqrt(sum Y_k c_k^2) over the materials whose c_k is a number: a
+    /// trace material in an inadmissible state (which the limiter keeps out
+    /// of materials that are present) does not poison the wave speed.
+    void
+    frozen_sound_speed(unsigned int          n,
+                       const Thermodynamics &thermo,
+                       Number               *c) const;
+
+    MaterialList                          materials;
+    mutable dealii::AlignedVector<Number> e_ghost, e_roundtrip, rho_ghost,
+      p_ghost;
+    mutable Thermodynamics relax_thermo;
+  };
+
+
+
+} // namespace regolith::physics

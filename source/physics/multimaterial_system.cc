@@ -1,0 +1,282 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+//
+// The parts of MultiMaterialSystem that are not templates on their
+// arguments: the wave-speed bound and relax() (the energy reset and the
+// pressure relaxation, doc/multimaterial.md), compiled once per dimension
+// and number of materials.
+#include <regolith/physics/multimaterial_system.h>
+
+#include <cmath>
+
+namespace regolith::physics
+{
+  namespace
+  {
+    using Number = VectorizedNumber;
+
+    /// 1 where @p a > @p b (false for NaN), else 0.
+    Number
+    greater(const Number &a, const Number &b)
+    {
+      return dealii::compare_and_apply_mask<
+        dealii::SIMDComparison::greater_than>(a, b, Number(1.), Number(0.));
+    }
+
+    /// @p value where @p mask is 1, else 0 (a NaN in a masked-out lane
+    /// does not survive, unlike a product with 0).
+    Number
+    select(const Number &mask, const Number &value)
+    {
+      return dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
+        mask, Number(1.), value, Number(0.));
+    }
+  } // namespace
+
+
+  template <int dim, int n_materials_>
+  void
+  MultiMaterialSystem<dim, n_materials_>::raise_to_wave_speed_bound(
+    const unsigned int n,
+    Thermodynamics    &thermo,
+    const Number *,
+    Number *c) const
+  {
+    for (unsigned int m = 0; m < n_materials; ++m)
+      materials.eos[m]->positivity_wave_speed(n,
+                                              thermo.rho_k[m].data(),
+                                              thermo.e_k[m].data(),
+                                              thermo.p_k[m].data(),
+                                              thermo.c_k[m].data());
+    frozen_sound_speed(n, thermo, c);
+  }
+
+
+
+  template <int dim, int n_materials_>
+  void
+  MultiMaterialSystem<dim, n_materials_>::frozen_sound_speed(
+    const unsigned int    n,
+    const Thermodynamics &thermo,
+    Number               *c) const
+  {
+    for (unsigned int q = 0; q < n; ++q)
+      {
+        Number c2 = Number();
+        for (unsigned int m = 0; m < n_materials; ++m)
+          {
+            // Present materials only (a trace's raised speed can be
+            // anything); c_k == c_k is false for NaN.
+            const Number c_k = dealii::compare_and_apply_mask<
+              dealii::SIMDComparison::equal>(thermo.present[m][q],
+                                             Number(1.),
+                                             thermo.c_k[m][q],
+                                             Number(0.));
+            c2 += dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
+              c_k, c_k, thermo.y_k[m][q] * c_k * c_k, Number(0.));
+          }
+        c[q] = std::sqrt(c2);
+      }
+  }
+
+
+
+  template <int dim, int n_materials_>
+  void
+  MultiMaterialSystem<dim, n_materials_>::relax(const unsigned int n,
+                                                StateTensor       *w) const
+  {
+    Thermodynamics &t = relax_thermo;
+    t.resize(n);
+    // The input, to restore lanes where the update fails (a state far
+    // outside the admissible set, which the limiter handles next).
+    // (Scratch kept between calls: sized once; no allocation per batch.)
+    static thread_local dealii::AlignedVector<StateTensor> input_states;
+    if (input_states.size() < n)
+      input_states.resize(n);
+    for (unsigned int q = 0; q < n; ++q)
+      input_states[q] = w[q];
+    const Number a_min(materials.minimum_volume_fraction);
+    const Number zero(0.), one(1.), tiny(1e-300);
+    const auto   states = [w](const unsigned int q) { return w[q]; };
+    // Materials below a_min (which the limiter keeps out of its points)
+    // take no part: 1 where material m is present at point q.
+    const Number a_present(present_fraction());
+    const auto   present = [&](const unsigned int q, const unsigned int m) {
+      return dealii::compare_and_apply_mask<
+        dealii::SIMDComparison::greater_than_or_equal>(
+        w[q][first_volume_fraction + m], a_present, one, zero);
+    };
+
+    // Volume fractions summing to one.
+    for (unsigned int q = 0; q < n; ++q)
+      {
+        Number sum = Number();
+        for (unsigned int m = 0; m < n_materials; ++m)
+          sum += w[q][first_volume_fraction + m];
+        const Number good = greater(sum, tiny);
+        for (unsigned int m = 0; m < n_materials; ++m)
+          {
+            Number &a_k = w[q][first_volume_fraction + m];
+            a_k = dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
+              good, one, a_k / sum, a_k);
+          }
+      }
+
+    // Energy reset: the material energies add up to the mixture's, shared
+    // in proportion to a_k rho_k / (dp_k/de_k).
+    material_states(n, states, t);
+    for (unsigned int m = 0; m < n_materials; ++m)
+      {
+        materials.eos[m]->pressure_and_sound_speed(n,
+                                                   t.rho_k[m].data(),
+                                                   t.e_k[m].data(),
+                                                   t.p_k[m].data(),
+                                                   t.c_k[m].data());
+        // dp_k/de_k at constant rho_k (= rho_k Gamma_k) by a difference.
+        for (unsigned int q = 0; q < n; ++q)
+          e_ghost[q] =
+            t.e_k[m][q] + Number(1e-7) * (std::abs(t.e_k[m][q]) +
+                                          t.c_k[m][q] * t.c_k[m][q] + one);
+        materials.eos[m]->pressure(n,
+                                   t.rho_k[m].data(),
+                                   e_ghost.data(),
+                                   p_ghost.data());
+        for (unsigned int q = 0; q < n; ++q)
+          {
+            const Number dp_de =
+              (p_ghost[q] - t.p_k[m][q]) / (e_ghost[q] - t.e_k[m][q]);
+            const Number floor = Number(1e-3) * t.rho_k[m][q] + tiny;
+            const Number weight =
+              std::max(w[q][first_partial_density + m], zero) /
+              (dealii::compare_and_apply_mask<
+                dealii::SIMDComparison::greater_than>(dp_de,
+                                                      floor,
+                                                      dp_de,
+                                                      floor));
+            t.y_k[m][q] = select(present(q, m), weight);
+          }
+        // From here on c_k holds the smallest admissible energy at rho_k.
+        materials.eos[m]->minimum_internal_energy(n,
+                                                  t.rho_k[m].data(),
+                                                  t.c_k[m].data());
+      }
+    for (unsigned int q = 0; q < n; ++q)
+      {
+        const auto   u     = velocity<dim>(w[q]);
+        const Number rho_e = w[q][State::energy] -
+                             Number(0.5) * (u * u) * w[q][State::density];
+        Number sum = Number(), weights = Number();
+        for (unsigned int m = 0; m < n_materials; ++m)
+          {
+            sum += w[q][first_partial_energy + m];
+            weights += t.y_k[m][q];
+          }
+        Number       accept = greater(weights, tiny);
+        const Number dp     = select(accept, (rho_e - sum) / weights);
+        // Where the reset would take a present material out of its EOS's
+        // admissible set (an oscillating kinetic energy makes the pointwise
+        // mixture energy unreliable), the energies stay as they are and the
+        // limiter works on the cell.
+        for (unsigned int m = 0; m < n_materials; ++m)
+          {
+            const Number e_new =
+              (w[q][first_partial_energy + m] + dp * t.y_k[m][q]) /
+              std::max(w[q][first_partial_density + m], tiny);
+            const Number inside = greater(e_new, t.c_k[m][q]);
+            accept = std::min(accept, std::max(inside, one - present(q, m)));
+          }
+        for (unsigned int m = 0; m < n_materials; ++m)
+          w[q][first_partial_energy + m] += select(accept, dp * t.y_k[m][q]);
+      }
+
+    // Pressure relaxation (A7): damped steps towards p*, in the lanes where
+    // every present material has a finite pressure and a positive bulk
+    // modulus.
+    const Number tolerance(materials.relaxation_tolerance);
+    for (unsigned int it = 0; it < materials.max_relaxation_iterations; ++it)
+      {
+        material_states(n, states, t);
+        for (unsigned int m = 0; m < n_materials; ++m)
+          materials.eos[m]->pressure_and_sound_speed(n,
+                                                     t.rho_k[m].data(),
+                                                     t.e_k[m].data(),
+                                                     t.p_k[m].data(),
+                                                     t.c_k[m].data());
+        bool converged = true;
+        for (unsigned int q = 0; q < n; ++q)
+          {
+            std::array<Number, n_materials> bulk, da;
+            Number num = Number(), den = Number(), valid(1.);
+            for (unsigned int m = 0; m < n_materials; ++m)
+              {
+                const Number is_present = present(q, m);
+                bulk[m] = t.rho_k[m][q] * t.c_k[m][q] * t.c_k[m][q];
+                // A present material with a NaN or non-positive modulus or
+                // pressure leaves the lane alone.
+                const Number usable =
+                  greater(bulk[m], tiny) *
+                  greater(std::abs(t.p_k[m][q]) + one, zero);
+                valid = std::min(valid, std::max(usable, one - is_present));
+                const Number a_k =
+                  select(is_present * usable, w[q][first_volume_fraction + m]);
+                num += select(is_present * usable,
+                              a_k * t.p_k[m][q] / bulk[m]);
+                den += select(is_present * usable, a_k / bulk[m]);
+              }
+            valid             = valid * greater(den, tiny);
+            const Number p_star = select(valid, num / den);
+            // The step, damped per lane to keep every a_k >= a_min.
+            Number beta(1.), error = Number();
+            for (unsigned int m = 0; m < n_materials; ++m)
+              {
+                const Number a_k = w[q][first_volume_fraction + m];
+                da[m] =
+                  select(valid * present(q, m),
+                         a_k * (t.p_k[m][q] - p_star) / bulk[m]);
+                error = std::max(error, std::abs(da[m]) / std::max(a_k, a_min));
+                const Number room = Number(0.9) * (a_k - a_min);
+                beta              = dealii::compare_and_apply_mask<
+                  dealii::SIMDComparison::less_than>(
+                  da[m], zero, std::min(beta, room / (tiny - da[m])), beta);
+              }
+            for (unsigned int v = 0; v < n_simd_lanes; ++v)
+              converged = converged && !(error[v] > tolerance[v]);
+            for (unsigned int m = 0; m < n_materials; ++m)
+              {
+                w[q][first_volume_fraction + m] += beta * da[m];
+                w[q][first_partial_energy + m] -= beta * p_star * da[m];
+              }
+          }
+        if (converged)
+          break;
+      }
+    for (unsigned int q = 0; q < n; ++q)
+      for (unsigned int v = 0; v < n_simd_lanes; ++v)
+        {
+          bool finite = true;
+          for (unsigned int c = 0; c < n_components; ++c)
+            finite = finite && std::isfinite(w[q][c][v]);
+          if (!finite)
+            for (unsigned int p = 0; p < n; ++p)
+              for (unsigned int c = 0; c < n_components; ++c)
+                w[p][c][v] = input_states[p][c][v];
+        }
+  }
+
+
+#define REGOLITH_INSTANTIATE(dim, n)                                       \
+  template void MultiMaterialSystem<dim, n>::relax(unsigned int,          \
+                                                   StateTensor *) const;  \
+  template void MultiMaterialSystem<dim, n>::raise_to_wave_speed_bound(   \
+    unsigned int, Thermodynamics &, const Number *, Number *) const;      \
+  template void MultiMaterialSystem<dim, n>::frozen_sound_speed(          \
+    unsigned int, const Thermodynamics &, Number *) const;
+  REGOLITH_INSTANTIATE(1, 2)
+  REGOLITH_INSTANTIATE(1, 3)
+  REGOLITH_INSTANTIATE(2, 2)
+  REGOLITH_INSTANTIATE(2, 3)
+  REGOLITH_INSTANTIATE(3, 2)
+  REGOLITH_INSTANTIATE(3, 3)
+#undef REGOLITH_INSTANTIATE
+} // namespace regolith::physics

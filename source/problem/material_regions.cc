@@ -1,0 +1,349 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#include <deal.II/base/numbers.h>
+#include <deal.II/base/utilities.h>
+
+#include <deal.II/fe/fe_system.h>
+
+#include <regolith/base/exceptions.h>
+#include <regolith/eos/library.h>
+#include <regolith/problem/material_regions.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace regolith::problem
+{
+  namespace
+  {
+    std::string
+    material_section(const unsigned int m)
+    {
+      return "Material " + std::to_string(m + 1);
+    }
+
+    template <int dim>
+    std::string
+    point_text(const dealii::Point<dim> &x)
+    {
+      std::ostringstream text;
+      text << '(';
+      for (unsigned int d = 0; d < dim; ++d)
+        text << (d ? ", " : "") << x[d];
+      text << ')';
+      return text.str();
+    }
+  } // namespace
+
+
+  template <int dim>
+  void
+  MaterialRegions<dim>::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using namespace dealii;
+    prm.enter_subsection("Multi-material");
+    prm.declare_entry(
+      "Number of materials",
+      "0",
+      Patterns::Integer(0, max_materials),
+      "0: one material (Material/Equation of state, the Euler system); 2 or "
+      "3: the materials of the subsections Material 1..N in the "
+      "multi-material system (doc/multimaterial.md).");
+    prm.declare_entry("Minimum volume fraction",
+                      "1e-8",
+                      Patterns::Double(1e-14, 1e-2),
+                      "Floor of every volume fraction (the limiter and the "
+                      "relaxation keep a_k >= this).");
+    prm.declare_entry("Relaxation tolerance",
+                      "1e-8",
+                      Patterns::Double(1e-14, 1e-2),
+                      "Pressure relaxation stops when every |p_k - p*| / "
+                      "(rho_k c_k^2) is below this (a relative volume "
+                      "change).");
+    prm.declare_entry("Relaxation iterations",
+                      "50",
+                      Patterns::Integer(1, 1000),
+                      "Most relaxation iterations per point and step.");
+    prm.declare_entry("Sub-cell samples",
+                      "8",
+                      Patterns::Integer(1, 64),
+                      "Sample points per direction and cell for the initial "
+                      "volume fractions (s^dim per cell).");
+    for (unsigned int m = 0; m < max_materials; ++m)
+      {
+        prm.enter_subsection(material_section(m));
+        prm.declare_entry("Name",
+                          "material " + std::to_string(m + 1),
+                          Patterns::Anything(),
+                          "Name in output files and messages (letters, "
+                          "digits, '_').");
+        prm.declare_entry(
+          "Region",
+          m == 0 ? "1" : "-1",
+          Patterns::Anything(),
+          "Where the material starts: inside where this expression of x, y, "
+          "z is > 0. Later materials are painted over earlier ones. "
+          "Half-space y < 0: '-y'; sphere: 'r - sqrt(x^2 + y^2)' (with a "
+          "constant r); box: 'min(min(x - x0, x1 - x), min(y - y0, y1 - "
+          "y))'; union max(f, g), intersection min(f, g), difference min(f, "
+          "-g).");
+        prm.enter_subsection("Equation of state");
+        eos::declare_parameters(prm);
+        prm.leave_subsection();
+        prm.enter_subsection("Initial state");
+        ExpressionSolution<dim>::declare_parameters(prm);
+        prm.leave_subsection();
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+  }
+
+
+
+  template <int dim>
+  void
+  MaterialRegions<dim>::parse_parameters(dealii::ParameterHandler &prm,
+                                         const dealii::Point<dim> &probe)
+  {
+    using namespace dealii;
+    const std::string section = "Multi-material";
+    prm.enter_subsection(section);
+    const unsigned int n = prm.get_integer("Number of materials");
+    check_input(n != 1,
+                section + "/Number of materials",
+                "0 (one material) or 2 to " + std::to_string(max_materials));
+    materials                           = physics::MaterialList();
+    materials.minimum_volume_fraction   = prm.get_double("Minimum volume fraction");
+    materials.relaxation_tolerance      = prm.get_double("Relaxation tolerance");
+    materials.max_relaxation_iterations = prm.get_integer("Relaxation iterations");
+    samples_per_direction               = prm.get_integer("Sub-cell samples");
+    regions.clear();
+    states.clear();
+    const std::string variables =
+      dim == 1 ? "x" : (dim == 2 ? "x,y" : "x,y,z");
+    for (unsigned int m = 0; m < n; ++m)
+      {
+        const std::string path = section + "/" + material_section(m);
+        prm.enter_subsection(material_section(m));
+        const std::string name = Utilities::trim(prm.get("Name"));
+        check_input(!name.empty() &&
+                      name.find_first_not_of(
+                        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                        "0123456789_") == std::string::npos,
+                    path + "/Name",
+                    "letters, digits and '_' (got '" + name + "')");
+        for (const auto &other : materials.names)
+          check_input(other != name,
+                      path + "/Name",
+                      "'" + name + "' names two materials");
+        materials.names.push_back(name);
+
+        auto region = std::make_unique<FunctionParser<dim>>(1);
+        try
+          {
+            region->initialize(variables,
+                               prm.get("Region"),
+                               {{"pi", numbers::PI}});
+            check_input(std::isfinite(region->value(probe)),
+                        path + "/Region",
+                        "the expression is not finite at the lower corner");
+          }
+        catch (const InputError &)
+          {
+            throw;
+          }
+        catch (const ExceptionBase &error)
+          {
+            std::ostringstream info;
+            error.print_info(info);
+            throw InputError("Parameter <" + path + "/Region>: cannot parse '" +
+                             prm.get("Region") + "' as an expression of " +
+                             variables + ": " + Utilities::trim(info.str()));
+          }
+        regions.push_back(std::move(region));
+
+        prm.enter_subsection("Equation of state");
+        materials.eos.push_back(
+          eos::create(prm, path + "/Equation of state"));
+        prm.leave_subsection();
+        prm.enter_subsection("Initial state");
+        states.push_back(std::make_unique<ExpressionSolution<dim>>(
+          prm, path + "/Initial state", probe));
+        prm.leave_subsection();
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+  }
+
+
+
+  template <int dim>
+  void
+  MaterialRegions<dim>::mixture_state(const dealii::Point<dim>  &x,
+                                      const std::vector<double> &fraction,
+                                      std::vector<double>       &w) const
+  {
+    using namespace dealii;
+    const unsigned int n        = n_materials();
+    const unsigned int i_rho    = dim + 2;
+    const unsigned int i_energy = dim + 2 + n;
+    const unsigned int i_alpha  = dim + 2 + 2 * n;
+    std::fill(w.begin(), w.end(), 0.);
+    std::vector<double> a(n);
+    double              a_sum = 0.;
+    for (unsigned int m = 0; m < n; ++m)
+      a_sum += (a[m] = std::max(fraction[m], materials.minimum_volume_fraction));
+    // Materials absent here (traces at the floor) take the pressure of
+    // those present, so that every point starts in pressure equilibrium
+    // unless its own materials differ.
+    std::vector<PrimitiveState<dim>> state(n);
+    double                           p_present = 0., f_present = 0.;
+    for (unsigned int m = 0; m < n; ++m)
+      {
+        state[m] = states[m]->value(x, 0.);
+        if (fraction[m] > 0.)
+          {
+            p_present += fraction[m] * state[m].pressure;
+            f_present += fraction[m];
+          }
+      }
+    Tensor<1, dim> momentum;
+    double         rho = 0., rho_e = 0.;
+    for (unsigned int m = 0; m < n; ++m)
+      {
+        a[m] /= a_sum;
+        if (!(fraction[m] > 0.) && f_present > 0.)
+          state[m].pressure = p_present / f_present;
+        const double e = materials.eos[m]->internal_energy(state[m].density,
+                                                           state[m].pressure);
+        check_input(materials.eos[m]->is_admissible(state[m].density, e),
+                    "Multi-material/Material " + std::to_string(m + 1) +
+                      "/Initial state",
+                    "inadmissible state (density " +
+                      std::to_string(state[m].density) + ", pressure " +
+                      std::to_string(state[m].pressure) + " at x = " +
+                      point_text(x) + ") for this equation of state");
+        w[i_alpha + m]  = a[m];
+        w[i_rho + m]    = a[m] * state[m].density;
+        w[i_energy + m] = a[m] * state[m].density * e;
+        rho += w[i_rho + m];
+        rho_e += w[i_energy + m];
+        momentum += w[i_rho + m] * state[m].velocity;
+      }
+    w[0] = rho;
+    for (unsigned int d = 0; d < dim; ++d)
+      w[1 + d] = momentum[d];
+    w[dim + 1] = rho_e + 0.5 * momentum.norm_square() / rho;
+  }
+
+
+
+  template <int dim>
+  unsigned int
+  MaterialRegions<dim>::material_at(const dealii::Point<dim> &x) const
+  {
+    unsigned int owner = 0;
+    for (unsigned int m = 1; m < n_materials(); ++m)
+      if (regions[m]->value(x) > 0.)
+        owner = m;
+    return owner;
+  }
+
+
+
+  namespace
+  {
+    /// The pointwise state of MaterialRegions (far fields of boundaries).
+    template <int dim>
+    class MaterialRegionState : public dealii::Function<dim>
+    {
+    public:
+      explicit MaterialRegionState(const MaterialRegions<dim> &regions)
+        : dealii::Function<dim>(regions.n_components())
+        , regions(regions)
+      {}
+
+      void
+      vector_value(const dealii::Point<dim> &x,
+                   dealii::Vector<double>   &value) const override
+      {
+        std::vector<double> fraction(regions.n_materials(), 0.),
+          w(regions.n_components());
+        fraction[regions.material_at(x)] = 1.;
+        regions.mixture_state(x, fraction, w);
+        for (unsigned int c = 0; c < w.size(); ++c)
+          value[c] = w[c];
+      }
+
+    private:
+      const MaterialRegions<dim> &regions;
+    };
+  } // namespace
+
+
+
+  template <int dim>
+  std::shared_ptr<dealii::Function<dim>>
+  MaterialRegions<dim>::conserved_state() const
+  {
+    return std::make_shared<MaterialRegionState<dim>>(*this);
+  }
+
+
+
+  template <int dim>
+  void
+  MaterialRegions<dim>::interpolate(
+    const dealii::Mapping<dim>                         &mapping,
+    const dealii::DoFHandler<dim>                      &dof_handler,
+    dealii::LinearAlgebra::distributed::Vector<double> &solution) const
+  {
+    using namespace dealii;
+    const unsigned int n  = n_materials();
+    const auto        &fe = dof_handler.get_fe();
+    const auto        &unit_points =
+      fe.base_element(0).get_unit_support_points();
+    const unsigned int s = samples_per_direction;
+    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    std::vector<double>                  fraction(n), w(n_components());
+
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        if (!cell->is_locally_owned())
+          continue;
+        // Volume fractions: the last material whose region holds a sample
+        // point owns it.
+        std::fill(fraction.begin(), fraction.end(), 0.);
+        const unsigned int n_samples = Utilities::pow(s, dim);
+        for (unsigned int i = 0; i < n_samples; ++i)
+          {
+            Point<dim>   unit;
+            unsigned int index = i;
+            for (unsigned int d = 0; d < dim; ++d, index /= s)
+              unit[d] = (index % s + 0.5) / s;
+            const Point<dim> x = mapping.transform_unit_to_real_cell(cell, unit);
+            fraction[material_at(x)] += 1. / n_samples;
+          }
+
+        cell->get_dof_indices(dofs);
+        for (unsigned int node = 0; node < unit_points.size(); ++node)
+          {
+            const Point<dim> x =
+              mapping.transform_unit_to_real_cell(cell, unit_points[node]);
+            mixture_state(x, fraction, w);
+            for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+              {
+                const auto [component, base_index] =
+                  fe.system_to_component_index(i);
+                if (base_index == node && solution.in_local_range(dofs[i]))
+                  solution(dofs[i]) = w[component];
+              }
+          }
+      }
+    solution.update_ghost_values();
+  }
+
+  template class MaterialRegions<1>;
+  template class MaterialRegions<2>;
+  template class MaterialRegions<3>;
+} // namespace regolith::problem
