@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+//
+// Shared by the multimaterial_* tests: a run of the application on a
+// parameter text and the CSV files it writes.
+#pragma once
+
+#include <deal.II/base/mpi.h>
+
+#include <regolith/base/application.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace multimaterial_test
+{
+  /// A CSV file: the header's column names and the rows.
+  struct Table
+  {
+    std::vector<std::string>         columns;
+    std::vector<std::vector<double>> rows;
+
+    /// The value of column @p name in row @p row (NaN if there is none).
+    double
+    get(const std::string &name, const std::size_t row) const
+    {
+      for (std::size_t i = 0; i < columns.size(); ++i)
+        if (columns[i] == name && row < rows.size())
+          return rows[row][i];
+      return std::nan("");
+    }
+  };
+
+  inline Table
+  read_csv(const std::string &file)
+  {
+    Table         table;
+    std::ifstream in(file);
+    std::string   line;
+    std::getline(in, line);
+    std::stringstream names(line);
+    for (std::string name; std::getline(names, name, ',');)
+      table.columns.push_back(name);
+    while (std::getline(in, line))
+      {
+        std::vector<double> row;
+        std::stringstream   items(line);
+        for (std::string item; std::getline(items, item, ',');)
+          row.push_back(std::stod(item));
+        table.rows.push_back(row);
+      }
+    return table;
+  }
+
+  /// Runs the application on @p text in a fresh directory "out" (the
+  /// text's Output directory), its screen output kept away from stdout.
+  inline int
+  run(const std::string &text, std::string *log = nullptr)
+  {
+    std::filesystem::remove_all("out");
+    std::ofstream("case.prm") << text;
+    std::ostringstream captured;
+    auto              *old    = std::cout.rdbuf(captured.rdbuf());
+    const int          status = regolith::run_application({"case.prm"});
+    std::cout.rdbuf(old);
+    if (log)
+      *log = captured.str();
+    return status;
+  }
+
+  /// The last line probe of the run in "out".
+  inline Table
+  last_line_probe()
+  {
+    std::string last;
+    for (const auto &entry : std::filesystem::directory_iterator("out"))
+      if (entry.path().filename().string().rfind("line_probe_", 0) == 0)
+        last = std::max(last, entry.path().string());
+    return read_csv(last);
+  }
+} // namespace multimaterial_test
