@@ -281,16 +281,17 @@ namespace regolith::adaptivity
 
     // Mean conserved state of each owned cell (Gauss rule exact for the
     // polynomial), then of the ghost cells from their owners.
-    std::vector<Mean>           means(tria.n_active_cells(), Mean{});
-    const QGauss<dim>           quadrature(dof_handler.get_fe().degree + 1);
-    FEValues<dim>               fe_values(mapping,
+    std::vector<Mean> means(tria.n_active_cells(), Mean{});
+    const QGauss<dim> quadrature(dof_handler.get_fe().degree + 1);
+    FEValues<dim>     fe_values(mapping,
                             dof_handler.get_fe(),
                             quadrature,
                             update_values | update_JxW_values);
     // The first dim + 2 components: the (mixture) density, momentum and
     // energy of any system.
-    std::vector<Vector<double>> values(
-      quadrature.size(), Vector<double>(dof_handler.get_fe().n_components()));
+    std::vector<Vector<double>> values(quadrature.size(),
+                                       Vector<double>(
+                                         dof_handler.get_fe().n_components()));
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {

@@ -43,8 +43,8 @@ namespace regolith::dg
             return make_multimaterial_operator<dim, degree, n_materials>(
               settings);
           if constexpr (n_materials < 3)
-            return create_multimaterial<dim, degree, n_materials + 1>(
-              requested, settings);
+            return create_multimaterial<dim, degree, n_materials + 1>(requested,
+                                                                      settings);
           else if constexpr (degree < REGOLITH_MAX_MULTIMATERIAL_DEGREE)
             return create_multimaterial<dim, degree + 1, 2>(requested,
                                                             settings);

@@ -431,15 +431,13 @@ namespace regolith::drivers
           std::filesystem::create_directories(directory);
         MPI_Barrier(comm);
         if (run_settings.write_fields)
-          fields =
-            std::make_unique<postprocess::FieldOutput<dim>>(
-              directory,
-              eos,
-              field_format,
-              regions.n_materials() > 0 ?
-                std::make_shared<physics::MaterialList>(
-                  regions.material_list()) :
-                nullptr);
+          fields = std::make_unique<postprocess::FieldOutput<dim>>(
+            directory,
+            eos,
+            field_format,
+            regions.n_materials() > 0 ?
+              std::make_shared<physics::MaterialList>(regions.material_list()) :
+              nullptr);
         statistics = std::make_unique<postprocess::StatisticsFile<dim>>(
           directory + "/statistics.csv",
           comm,
@@ -466,8 +464,8 @@ namespace regolith::drivers
                            *eos,
                            name.str(),
                            regions.n_materials() > 0 ?
-                             &regions.material_list() :
-                             nullptr);
+                                                 &regions.material_list() :
+                                                 nullptr);
         }
       statistics_lines.push_back(format_statistics(t, s));
       ++n_outputs;
@@ -533,9 +531,11 @@ namespace regolith::drivers
     // Stops the run after writing the last good state (fields and a
     // checkpoint to resume from, e.g. with a smaller Courant number).
     const auto stop_unphysical = [&]() {
-      std::string message =
-        describe_inadmissible_state(
-          admissible, comm, step, time, op->component_names());
+      std::string message = describe_inadmissible_state(admissible,
+                                                        comm,
+                                                        step,
+                                                        time,
+                                                        op->component_names());
       if (fields)
         fields->write(mapping,
                       dof_handler,
@@ -626,8 +626,11 @@ namespace regolith::drivers
                 throw UnphysicalStateError(
                   "After the mesh adaptation of step " + std::to_string(step) +
                   ": " +
-                  describe_inadmissible_state(
-                    admissible, comm, step, time, op->component_names()));
+                  describe_inadmissible_state(admissible,
+                                              comm,
+                                              step,
+                                              time,
+                                              op->component_names()));
             }
         // After a checkpoint, an adaptive 2D/3D run goes on from the mesh
         // it wrote, rebuilt as a resumed run rebuilds it: deal.II numbers a

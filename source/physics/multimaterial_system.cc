@@ -29,7 +29,10 @@ namespace regolith::physics
     select(const Number &mask, const Number &value)
     {
       return dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
-        mask, Number(1.), value, Number(0.));
+        mask,
+        Number(1.),
+        value,
+        Number(0.));
     }
   } // namespace
 
@@ -67,13 +70,17 @@ namespace regolith::physics
           {
             // Present materials only (a trace's raised speed can be
             // anything); c_k == c_k is false for NaN.
-            const Number c_k = dealii::compare_and_apply_mask<
-              dealii::SIMDComparison::equal>(thermo.present[m][q],
-                                             Number(1.),
-                                             thermo.c_k[m][q],
-                                             Number(0.));
+            const Number c_k =
+              dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
+                thermo.present[m][q],
+                Number(1.),
+                thermo.c_k[m][q],
+                Number(0.));
             c2 += dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
-              c_k, c_k, thermo.y_k[m][q] * c_k * c_k, Number(0.));
+              c_k,
+              c_k,
+              thermo.y_k[m][q] * c_k * c_k,
+              Number(0.));
           }
         c[q] = std::sqrt(c2);
       }
@@ -105,7 +112,10 @@ namespace regolith::physics
     const auto   present = [&](const unsigned int q, const unsigned int m) {
       return dealii::compare_and_apply_mask<
         dealii::SIMDComparison::greater_than_or_equal>(
-        w[q][first_volume_fraction + m], a_present, one, zero);
+        w[q][first_volume_fraction + m],
+        a_present,
+        one,
+        zero);
     };
 
     // Volume fractions summing to one.
@@ -119,7 +129,10 @@ namespace regolith::physics
           {
             Number &a_k = w[q][first_volume_fraction + m];
             a_k = dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
-              good, one, a_k / sum, a_k);
+              good,
+              one,
+              a_k / sum,
+              a_k);
           }
       }
 
@@ -163,9 +176,9 @@ namespace regolith::physics
       }
     for (unsigned int q = 0; q < n; ++q)
       {
-        const auto   u     = velocity<dim>(w[q]);
-        const Number rho_e = w[q][State::energy] -
-                             Number(0.5) * (u * u) * w[q][State::density];
+        const auto   u = velocity<dim>(w[q]);
+        const Number rho_e =
+          w[q][State::energy] - Number(0.5) * (u * u) * w[q][State::density];
         Number sum = Number(), weights = Number();
         for (unsigned int m = 0; m < n_materials; ++m)
           {
@@ -220,25 +233,26 @@ namespace regolith::physics
                 valid = std::min(valid, std::max(usable, one - is_present));
                 const Number a_k =
                   select(is_present * usable, w[q][first_volume_fraction + m]);
-                num += select(is_present * usable,
-                              a_k * t.p_k[m][q] / bulk[m]);
+                num += select(is_present * usable, a_k * t.p_k[m][q] / bulk[m]);
                 den += select(is_present * usable, a_k / bulk[m]);
               }
-            valid             = valid * greater(den, tiny);
+            valid               = valid * greater(den, tiny);
             const Number p_star = select(valid, num / den);
             // The step, damped per lane to keep every a_k >= a_min.
             Number beta(1.), error = Number();
             for (unsigned int m = 0; m < n_materials; ++m)
               {
                 const Number a_k = w[q][first_volume_fraction + m];
-                da[m] =
-                  select(valid * present(q, m),
-                         a_k * (t.p_k[m][q] - p_star) / bulk[m]);
+                da[m]            = select(valid * present(q, m),
+                               a_k * (t.p_k[m][q] - p_star) / bulk[m]);
                 error = std::max(error, std::abs(da[m]) / std::max(a_k, a_min));
                 const Number room = Number(0.9) * (a_k - a_min);
                 beta              = dealii::compare_and_apply_mask<
                   dealii::SIMDComparison::less_than>(
-                  da[m], zero, std::min(beta, room / (tiny - da[m])), beta);
+                  da[m],
+                  zero,
+                  std::min(beta, room / (tiny - da[m])),
+                  beta);
               }
             for (unsigned int v = 0; v < n_simd_lanes; ++v)
               converged = converged && !(error[v] > tolerance[v]);
@@ -265,13 +279,18 @@ namespace regolith::physics
   }
 
 
-#define REGOLITH_INSTANTIATE(dim, n)                                       \
-  template void MultiMaterialSystem<dim, n>::relax(unsigned int,          \
-                                                   StateTensor *) const;  \
-  template void MultiMaterialSystem<dim, n>::raise_to_wave_speed_bound(   \
-    unsigned int, Thermodynamics &, const Number *, Number *) const;      \
-  template void MultiMaterialSystem<dim, n>::frozen_sound_speed(          \
-    unsigned int, const Thermodynamics &, Number *) const;
+#define REGOLITH_INSTANTIATE(dim, n)                                     \
+  template void MultiMaterialSystem<dim, n>::relax(unsigned int,         \
+                                                   StateTensor *) const; \
+  template void MultiMaterialSystem<dim, n>::raise_to_wave_speed_bound(  \
+    unsigned int,                                                        \
+    Thermodynamics &,                                                    \
+    const Number *,                                                      \
+    Number *) const;                                                     \
+  template void MultiMaterialSystem<dim, n>::frozen_sound_speed(         \
+    unsigned int,                                                        \
+    const Thermodynamics &,                                              \
+    Number *) const;
   REGOLITH_INSTANTIATE(1, 2)
   REGOLITH_INSTANTIATE(1, 3)
   REGOLITH_INSTANTIATE(2, 2)

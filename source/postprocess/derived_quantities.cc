@@ -65,7 +65,7 @@ namespace regolith::postprocess
     const dealii::DataPostprocessorInputs::Vector<dim> &inputs,
     std::vector<dealii::Vector<double>>                &computed) const
   {
-    const unsigned int                  n_materials = materials->size();
+    const unsigned int                 n_materials = materials->size();
     const physics::MultiMaterialLayout layout{dim, n_materials};
     for (unsigned int q = 0; q < inputs.solution_values.size(); ++q)
       {
@@ -73,7 +73,7 @@ namespace regolith::postprocess
         auto         &out   = computed[q];
         const double  rho   = w[0];
         double        speed = 0., m2 = 0., p = 0., a = 0., c2 = 0.;
-        out[0]              = rho;
+        out[0] = rho;
         for (unsigned int d = 0; d < dim; ++d)
           {
             out[1 + d] = w[1 + d] / rho;
@@ -82,13 +82,16 @@ namespace regolith::postprocess
           }
         for (unsigned int m = 0; m < n_materials; ++m)
           {
-            const auto   s   = physics::material_state(layout, m, w);
-            const auto  &eos = *materials->eos[m];
-            double       p_m = 0., c_m = 0., T_m = std::nan("");
+            const auto  s   = physics::material_state(layout, m, w);
+            const auto &eos = *materials->eos[m];
+            double      p_m = 0., c_m = 0., T_m = std::nan("");
             if (s.density > 0.)
               {
-                eos.pressure_and_sound_speed(
-                  1, &s.density, &s.internal_energy, &p_m, &c_m);
+                eos.pressure_and_sound_speed(1,
+                                             &s.density,
+                                             &s.internal_energy,
+                                             &p_m,
+                                             &c_m);
                 eos.temperature(1, &s.density, &s.internal_energy, &T_m);
                 p += s.volume_fraction * p_m;
                 a += s.volume_fraction;

@@ -45,10 +45,11 @@ namespace regolith::postprocess
 
 
   template <int dim>
-  FieldOutput<dim>::FieldOutput(const std::string &directory,
-                                std::shared_ptr<const eos::EquationOfState> eos,
-                                const FieldFormat format,
-                                std::shared_ptr<const physics::MaterialList> materials)
+  FieldOutput<dim>::FieldOutput(
+    const std::string                           &directory,
+    std::shared_ptr<const eos::EquationOfState>  eos,
+    const FieldFormat                            format,
+    std::shared_ptr<const physics::MaterialList> materials)
     : directory(directory)
     , derived(eos, materials)
     , format(format)

@@ -17,14 +17,18 @@ namespace regolith::postprocess
     /// The n_components values of the solution at the points (collective).
     template <int n_components, int dim>
     std::vector<std::vector<double>>
-    point_states(const dealii::Mapping<dim>                 &mapping,
-                 const dealii::DoFHandler<dim>              &dof_handler,
-                 const dg::VectorType                       &solution,
-                 const std::vector<dealii::Point<dim>>      &points,
+    point_states(const dealii::Mapping<dim>            &mapping,
+                 const dealii::DoFHandler<dim>         &dof_handler,
+                 const dg::VectorType                  &solution,
+                 const std::vector<dealii::Point<dim>> &points,
                  dealii::Utilities::MPI::RemotePointEvaluation<dim> &cache)
     {
-      const auto values = dealii::VectorTools::point_values<n_components>(
-        mapping, dof_handler, solution, points, cache);
+      const auto values =
+        dealii::VectorTools::point_values<n_components>(mapping,
+                                                        dof_handler,
+                                                        solution,
+                                                        points,
+                                                        cache);
       std::vector<std::vector<double>> states(values.size());
       for (unsigned int i = 0; i < values.size(); ++i)
         for (unsigned int c = 0; c < n_components; ++c)
@@ -121,11 +125,12 @@ namespace regolith::postprocess
     solution.update_ghost_values();
     Utilities::MPI::RemotePointEvaluation<dim> cache(1e-8);
     const unsigned int n_materials = materials ? materials->size() : 0;
-    const auto         values      = n_materials == 0 ?
-                                       point_states<dim + 2>(mapping, dof_handler, solution, points, cache) :
-                               n_materials == 2 ?
-                                       point_states<dim + 8>(mapping, dof_handler, solution, points, cache) :
-                                       point_states<dim + 11>(mapping, dof_handler, solution, points, cache);
+    const auto         values =
+      n_materials == 0 ?
+                point_states<dim + 2>(mapping, dof_handler, solution, points, cache) :
+              n_materials == 2 ?
+                point_states<dim + 8>(mapping, dof_handler, solution, points, cache) :
+                point_states<dim + 11>(mapping, dof_handler, solution, points, cache);
     AssertThrow(cache.all_points_found(),
                 ExcMessage("Output/Line probe: some points lie outside the "
                            "domain"));

@@ -7,11 +7,10 @@
 namespace regolith::postprocess
 {
   template <int dim>
-  StatisticsFile<dim>::StatisticsFile(
-    const std::string              &file_name,
-    MPI_Comm                        comm,
-    const std::uintmax_t            resume_size,
-    const std::vector<std::string> &materials)
+  StatisticsFile<dim>::StatisticsFile(const std::string   &file_name,
+                                      MPI_Comm             comm,
+                                      const std::uintmax_t resume_size,
+                                      const std::vector<std::string> &materials)
     : n_materials(materials.size())
     , file_name(file_name)
   {

@@ -112,15 +112,16 @@ namespace regolith::problem
     check_input(n != 1,
                 section + "/Number of materials",
                 "0 (one material) or 2 to " + std::to_string(max_materials));
-    materials                           = physics::MaterialList();
-    materials.minimum_volume_fraction   = prm.get_double("Minimum volume fraction");
-    materials.relaxation_tolerance      = prm.get_double("Relaxation tolerance");
-    materials.max_relaxation_iterations = prm.get_integer("Relaxation iterations");
-    samples_per_direction               = prm.get_integer("Sub-cell samples");
+    materials = physics::MaterialList();
+    materials.minimum_volume_fraction =
+      prm.get_double("Minimum volume fraction");
+    materials.relaxation_tolerance = prm.get_double("Relaxation tolerance");
+    materials.max_relaxation_iterations =
+      prm.get_integer("Relaxation iterations");
+    samples_per_direction = prm.get_integer("Sub-cell samples");
     regions.clear();
     states.clear();
-    const std::string variables =
-      dim == 1 ? "x" : (dim == 2 ? "x,y" : "x,y,z");
+    const std::string variables = dim == 1 ? "x" : (dim == 2 ? "x,y" : "x,y,z");
     for (unsigned int m = 0; m < n; ++m)
       {
         const std::string path = section + "/" + material_section(m);
@@ -163,12 +164,13 @@ namespace regolith::problem
         regions.push_back(std::move(region));
 
         prm.enter_subsection("Equation of state");
-        materials.eos.push_back(
-          eos::create(prm, path + "/Equation of state"));
+        materials.eos.push_back(eos::create(prm, path + "/Equation of state"));
         prm.leave_subsection();
         prm.enter_subsection("Initial state");
-        states.push_back(std::make_unique<ExpressionSolution<dim>>(
-          prm, path + "/Initial state", probe));
+        states.push_back(
+          std::make_unique<ExpressionSolution<dim>>(prm,
+                                                    path + "/Initial state",
+                                                    probe));
         prm.leave_subsection();
         prm.leave_subsection();
       }
@@ -192,7 +194,8 @@ namespace regolith::problem
     std::vector<double> a(n);
     double              a_sum = 0.;
     for (unsigned int m = 0; m < n; ++m)
-      a_sum += (a[m] = std::max(fraction[m], materials.minimum_volume_fraction));
+      a_sum +=
+        (a[m] = std::max(fraction[m], materials.minimum_volume_fraction));
     // Materials absent here (traces at the floor) take the pressure of
     // those present, so that every point starts in pressure equilibrium
     // unless its own materials differ.
@@ -216,13 +219,12 @@ namespace regolith::problem
           state[m].pressure = p_present / f_present;
         const double e = materials.eos[m]->internal_energy(state[m].density,
                                                            state[m].pressure);
-        check_input(materials.eos[m]->is_admissible(state[m].density, e),
-                    "Multi-material/Material " + std::to_string(m + 1) +
-                      "/Initial state",
-                    "inadmissible state (density " +
-                      std::to_string(state[m].density) + ", pressure " +
-                      std::to_string(state[m].pressure) + " at x = " +
-                      point_text(x) + ") for this equation of state");
+        check_input(
+          materials.eos[m]->is_admissible(state[m].density, e),
+          "Multi-material/Material " + std::to_string(m + 1) + "/Initial state",
+          "inadmissible state (density " + std::to_string(state[m].density) +
+            ", pressure " + std::to_string(state[m].pressure) +
+            " at x = " + point_text(x) + ") for this equation of state");
         w[i_alpha + m]  = a[m];
         w[i_rho + m]    = a[m] * state[m].density;
         w[i_energy + m] = a[m] * state[m].density * e;
@@ -299,11 +301,10 @@ namespace regolith::problem
     dealii::LinearAlgebra::distributed::Vector<double> &solution) const
   {
     using namespace dealii;
-    const unsigned int n  = n_materials();
-    const auto        &fe = dof_handler.get_fe();
-    const auto        &unit_points =
-      fe.base_element(0).get_unit_support_points();
-    const unsigned int s = samples_per_direction;
+    const unsigned int n    = n_materials();
+    const auto        &fe   = dof_handler.get_fe();
+    const auto &unit_points = fe.base_element(0).get_unit_support_points();
+    const unsigned int                   s = samples_per_direction;
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
     std::vector<double>                  fraction(n), w(n_components());
 
@@ -321,7 +322,8 @@ namespace regolith::problem
             unsigned int index = i;
             for (unsigned int d = 0; d < dim; ++d, index /= s)
               unit[d] = (index % s + 0.5) / s;
-            const Point<dim> x = mapping.transform_unit_to_real_cell(cell, unit);
+            const Point<dim> x =
+              mapping.transform_unit_to_real_cell(cell, unit);
             fraction[material_at(x)] += 1. / n_samples;
           }
 

@@ -137,7 +137,6 @@ namespace regolith::adaptivity
     }
 
   private:
-
     /// The largest indicator of all criteria per locally owned cell.
     dealii::Vector<float>
     compute_indicator(const dealii::DoFHandler<dim> &dof_handler,

@@ -12,14 +12,15 @@ namespace regolith::dg
 {
   template <int dim, int k, typename System>
   void
-  DGOperator<dim, k, System>::apply_cell_centric_stage(const double      time,
-                                               const double      a_dt,
-                                               const double      b_dt,
-                                               const bool        first_stage,
-                                               const bool        last_stage,
-                                               const VectorType &input,
-                                               VectorType       &next,
-                                               VectorType       &solution) const
+  DGOperator<dim, k, System>::apply_cell_centric_stage(
+    const double      time,
+    const double      a_dt,
+    const double      b_dt,
+    const bool        first_stage,
+    const bool        last_stage,
+    const VectorType &input,
+    VectorType       &next,
+    VectorType       &solution) const
   {
     Assert(cell_centric, dealii::ExcInternalError());
     Assert(&input != &next && &input != &solution, dealii::ExcInternalError());
@@ -68,7 +69,7 @@ namespace regolith::dg
     constexpr unsigned int n_dofs = CellEvaluation::static_dofs_per_cell;
     Number *const          rate   = cell_rate.data();
     const Number           a(a_dt), b(b_dt);
-    const auto submit_m =
+    const auto             submit_m =
       [&](const unsigned int q, const StateTensor &f, const StateTensor &) {
         phi_m.submit_value(-f, q);
       };

@@ -236,8 +236,8 @@ namespace regolith::dg
             // halvings resolve t to round-off, so that the result does not
             // depend on the path (rank count, SIMD lanes) beyond round-off.
             // The margin keeps the points strictly inside the set.
-            const auto margin = system.admissibility_margin(wm);
-            double theta_e = 1.;
+            const auto margin  = system.admissibility_margin(wm);
+            double     theta_e = 1.;
             for (unsigned int i = 0; i < n_p; ++i)
               {
                 double w[n_components], x[n_components];
@@ -320,7 +320,8 @@ namespace regolith::dg
 
   template <int dim, int k, typename System>
   void
-  DGOperator<dim, k, System>::compute_density_means(const VectorType &solution) const
+  DGOperator<dim, k, System>::compute_density_means(
+    const VectorType &solution) const
   {
     MassEvaluation phi(matrix_free, 0, 1);
     for (unsigned int cell = 0; cell < matrix_free.n_cell_batches(); ++cell)

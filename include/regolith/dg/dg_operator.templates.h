@@ -252,8 +252,8 @@ namespace regolith::dg
     /**
      * The numerical flux, with the normal of @p phi_m, at the points of an
      * interior face whose two sides hold their values: submit(q, f_m, f_p)
-     * per point (submit_face_flux()). The states are read from the evaluators, not copied (3D
-     * states are 320 bytes per point).
+     * per point (submit_face_flux()). The states are read from the evaluators,
+     * not copied (3D states are 320 bytes per point).
      */
     template <typename Submit>
     void
@@ -340,7 +340,7 @@ namespace regolith::dg
     mutable dealii::AlignedVector<Number>      rho_g, p_g;
     mutable dealii::AlignedVector<Number>      cell_rate;
     mutable dealii::AlignedVector<dealii::Tensor<1, dim, Number>> velocities;
-    mutable dealii::Vector<double>                                boundary_value;
+    mutable dealii::Vector<double> boundary_value;
 
     // Far-field states of outflow boundaries, primitive, per point of each
     // outflow face (face batches, and the faces of cell batches for
@@ -353,16 +353,16 @@ namespace regolith::dg
 
     // The points where admissibility is enforced and checked, with scratch
     // for their values (components one after the other) and closure.
-    PositivityPoints<dim, k>              positivity_points;
-    mutable dealii::AlignedVector<Number> point_values;
+    PositivityPoints<dim, k>                positivity_points;
+    mutable dealii::AlignedVector<Number>   point_values;
     mutable typename System::Thermodynamics point_thermo;
-    mutable dealii::AlignedVector<Number> point_p, point_c;
+    mutable dealii::AlignedVector<Number>   point_p, point_c;
     mutable dealii::AlignedVector<dealii::Tensor<1, dim, Number>> point_u;
 
     // Limiter data (dg_limiter.templates.h): the inverse Vandermonde matrix
     // of the Legendre modes at the nodes, each mode's degree, scratch.
-    dealii::FullMatrix<double>    inverse_vandermonde;
-    std::vector<unsigned int>     mode_degree;
+    dealii::FullMatrix<double>  inverse_vandermonde;
+    std::vector<unsigned int>   mode_degree;
     mutable std::vector<double> node_states, node_rho, node_e, node_p, node_c,
       modes;
     mutable dealii::Vector<float> blending;
@@ -401,7 +401,7 @@ namespace regolith::dg
   template <int dim, int k, typename System>
   void
   DGOperator<dim, k, System>::reinit(const dealii::Mapping<dim>    &mapping,
-                             const dealii::DoFHandler<dim> &dof_handler)
+                                     const dealii::DoFHandler<dim> &dof_handler)
   {
     using namespace dealii;
     typename MatrixFreeType::AdditionalData data;
@@ -546,8 +546,8 @@ namespace regolith::dg
   template <int dim, int k, typename System>
   void
   DGOperator<dim, k, System>::compute_rate(const double      time,
-                                   const VectorType &src,
-                                   VectorType       &dst) const
+                                           const VectorType &src,
+                                           VectorType       &dst) const
   {
     evaluation_time = time;
     // The cell integrals overwrite dst (local_apply_cell()); the faces
@@ -569,8 +569,8 @@ namespace regolith::dg
   template <int dim, int k, typename System>
   void
   DGOperator<dim, k, System>::apply(const double      time,
-                            const VectorType &src,
-                            VectorType       &dst) const
+                                    const VectorType &src,
+                                    VectorType       &dst) const
   {
     compute_rate(time, src, dst);
     matrix_free.cell_loop(&DGOperator::local_apply_inverse_mass,
@@ -583,14 +583,14 @@ namespace regolith::dg
 
   template <int dim, int k, typename System>
   void
-  DGOperator<dim, k, System>::apply_low_storage_stage(const double      time,
-                                              const double      a_dt,
-                                              const double      b_dt,
-                                              const bool        update_next,
-                                              const VectorType &input,
-                                              VectorType       &rate,
-                                              VectorType       &solution,
-                                              VectorType       &next) const
+  DGOperator<dim, k, System>::apply_low_storage_stage(const double time,
+                                                      const double a_dt,
+                                                      const double b_dt,
+                                                      const bool   update_next,
+                                                      const VectorType &input,
+                                                      VectorType       &rate,
+                                                      VectorType &solution,
+                                                      VectorType &next) const
   {
     compute_rate(time, input, rate);
     // next <- M^{-1} rate per batch of cells; right after each batch, the
@@ -615,10 +615,11 @@ namespace regolith::dg
 
   template <int dim, int k, typename System>
   void
-  DGOperator<dim, k, System>::local_apply_cell(const MatrixFreeType &,
-                                       VectorType       &dst,
-                                       const VectorType &src,
-                                       const CellRange  &cell_range) const
+  DGOperator<dim, k, System>::local_apply_cell(
+    const MatrixFreeType &,
+    VectorType       &dst,
+    const VectorType &src,
+    const CellRange  &cell_range) const
   {
     CellEvaluation phi(matrix_free);
     for (unsigned int cell = cell_range.first; cell < cell_range.second; ++cell)
@@ -642,14 +643,18 @@ namespace regolith::dg
   DGOperator<dim, k, System>::submit_cell_flux(CellEvaluation &phi) const
   {
     const unsigned int n_q = phi.n_q_points;
-    system.volume_closure(
-      n_q, values_of(phi), thermo_m, velocities.data(), p_m.data());
+    system.volume_closure(n_q,
+                          values_of(phi),
+                          thermo_m,
+                          velocities.data(),
+                          p_m.data());
     if constexpr (System::has_nonconservative_terms)
       for (unsigned int q = 0; q < n_q; ++q)
         {
           const StateTensor w = phi.get_value(q);
           phi.submit_value(system.nonconservative_coefficients(w, thermo_m, q) *
-                             System::velocity_divergence(w, phi.get_gradient(q)),
+                             System::velocity_divergence(w,
+                                                         phi.get_gradient(q)),
                            q);
         }
     for (unsigned int q = 0; q < n_q; ++q)
@@ -665,8 +670,8 @@ namespace regolith::dg
   template <typename Submit>
   void
   DGOperator<dim, k, System>::interior_face_fluxes(const FaceEvaluation &phi_m,
-                                           const FaceEvaluation &phi_p,
-                                           const Submit         &submit) const
+                                                   const FaceEvaluation &phi_p,
+                                                   const Submit &submit) const
   {
     const unsigned int n_q = phi_m.n_q_points;
     system.closure(n_q, values_of(phi_m), thermo_m, p_m.data(), c_m.data());
@@ -693,8 +698,14 @@ namespace regolith::dg
     const StateTensor                    &w_p,
     const dealii::Tensor<1, dim, Number> &normal) const
   {
-    const StateTensor flux = physics::numerical_flux<dim>(
-      settings.flux, w_m, w_p, p_m[q], p_p[q], c_m[q], c_p[q], normal);
+    const StateTensor flux = physics::numerical_flux<dim>(settings.flux,
+                                                          w_m,
+                                                          w_p,
+                                                          p_m[q],
+                                                          p_p[q],
+                                                          c_m[q],
+                                                          c_p[q],
+                                                          normal);
     if constexpr (System::has_nonconservative_terms)
       {
         // S div u on the face: half the jump of u.n to each side, times
@@ -718,10 +729,11 @@ namespace regolith::dg
   template <int dim, int k, typename System>
   template <typename Submit>
   void
-  DGOperator<dim, k, System>::boundary_face_fluxes(const FaceEvaluation            &phi,
-                                           const dealii::types::boundary_id id,
-                                           const unsigned int far_field,
-                                           const Submit      &submit) const
+  DGOperator<dim, k, System>::boundary_face_fluxes(
+    const FaceEvaluation            &phi,
+    const dealii::types::boundary_id id,
+    const unsigned int               far_field,
+    const Submit                    &submit) const
   {
     const auto         type = settings.boundaries.type(id);
     const unsigned int n_q  = phi.n_q_points;
@@ -749,16 +761,20 @@ namespace regolith::dg
       c_p.data());
     system.raise_to_wave_speed_bound(n_q, thermo_p, p_p.data(), c_p.data());
     for (unsigned int q = 0; q < n_q; ++q)
-      submit_face_flux(
-        submit, q, phi.get_value(q), values_p[q], phi.get_normal_vector(q));
+      submit_face_flux(submit,
+                       q,
+                       phi.get_value(q),
+                       values_p[q],
+                       phi.get_normal_vector(q));
   }
 
 
 
   template <int dim, int k, typename System>
   void
-  DGOperator<dim, k, System>::far_field_ghost_states(const FaceEvaluation &phi,
-                                             const unsigned int far_field) const
+  DGOperator<dim, k, System>::far_field_ghost_states(
+    const FaceEvaluation &phi,
+    const unsigned int    far_field) const
   {
     Assert(far_field != invalid_far_field, dealii::ExcInternalError());
     const unsigned int n_q = phi.n_q_points;
@@ -794,10 +810,11 @@ namespace regolith::dg
 
   template <int dim, int k, typename System>
   void
-  DGOperator<dim, k, System>::local_apply_face(const MatrixFreeType &,
-                                       VectorType       &dst,
-                                       const VectorType &src,
-                                       const CellRange  &face_range) const
+  DGOperator<dim, k, System>::local_apply_face(
+    const MatrixFreeType &,
+    VectorType       &dst,
+    const VectorType &src,
+    const CellRange  &face_range) const
   {
     FaceEvaluation phi_m(matrix_free, true);
     FaceEvaluation phi_p(matrix_free, false);
@@ -912,7 +929,7 @@ namespace regolith::dg
   template <int dim, int k, typename System>
   void
   DGOperator<dim, k, System>::project(const dealii::Function<dim> &function,
-                              VectorType                  &dst) const
+                                      VectorType                  &dst) const
   {
     MassEvaluation phi(matrix_free, 0, 1);
     dealii::MatrixFreeOperators::
@@ -948,9 +965,10 @@ namespace regolith::dg
 
   template <int dim, int k, typename System>
   double
-  DGOperator<dim, k, System>::compute_time_step(const VectorType         &solution,
-                                        const double              courant,
-                                        AdmissibilityReport<dim> &report) const
+  DGOperator<dim, k, System>::compute_time_step(
+    const VectorType         &solution,
+    const double              courant,
+    AdmissibilityReport<dim> &report) const
   {
     using Points               = PositivityPoints<dim, k>;
     constexpr unsigned int n_p = Points::n_points;
@@ -974,8 +992,11 @@ namespace regolith::dg
         };
         for (unsigned int q = 0; q < n_p; ++q)
           point_u[q] = physics::velocity<dim>(state(q));
-        system.closure(
-          n_p, state, point_thermo, point_p.data(), point_c.data());
+        system.closure(n_p,
+                       state,
+                       point_thermo,
+                       point_p.data(),
+                       point_c.data());
         system.raise_to_wave_speed_bound(n_p,
                                          point_thermo,
                                          point_p.data(),
@@ -1054,8 +1075,7 @@ namespace regolith::dg
         dealii::MatrixFreeOperators::
           CellwiseInverseMassMatrix<dim, k, n_components, double, Number>
             inverse(phi);
-        for (unsigned int cell = 0; cell < matrix_free.n_cell_batches();
-             ++cell)
+        for (unsigned int cell = 0; cell < matrix_free.n_cell_batches(); ++cell)
           {
             phi.reinit(cell);
             phi.read_dof_values(solution);
@@ -1089,8 +1109,8 @@ namespace regolith::dg
   template <int dim, int k, typename System>
   dealii::Point<dim>
   DGOperator<dim, k, System>::point_location(const unsigned int cell,
-                                     const unsigned int lane,
-                                     const unsigned int point) const
+                                             const unsigned int lane,
+                                             const unsigned int point) const
   {
     // The unit-cell coordinates of the point, then the cell's mapping.
     using Points = PositivityPoints<dim, k>;
@@ -1129,7 +1149,8 @@ namespace regolith::dg
 
   template <int dim, int k, typename System>
   SolutionIntegrals<dim>
-  DGOperator<dim, k, System>::compute_integrals(const VectorType &solution) const
+  DGOperator<dim, k, System>::compute_integrals(
+    const VectorType &solution) const
   {
     CellEvaluation phi(matrix_free);
     double         sums[n_components] = {};
@@ -1170,7 +1191,7 @@ namespace regolith::dg
     result.mass = sums[State::density];
     for (unsigned int d = 0; d < dim; ++d)
       result.momentum[d] = sums[State::first_momentum + d];
-    result.energy       = sums[State::energy];
+    result.energy = sums[State::energy];
     result.component_integrals.assign(sums, sums + n_components);
     result.min_density  = dealii::Utilities::MPI::min(min_rho, comm);
     result.max_density  = dealii::Utilities::MPI::max(max_rho, comm);
@@ -1184,8 +1205,9 @@ namespace regolith::dg
   std::unique_ptr<DGOperatorBase<dim>>
   make_dg_operator(const OperatorSettings<dim> &settings)
   {
-    return std::make_unique<DGOperator<dim, k>>(
-      settings, physics::EulerSystem<dim>(settings.eos));
+    return std::make_unique<DGOperator<dim, k>>(settings,
+                                                physics::EulerSystem<dim>(
+                                                  settings.eos));
   }
 
 

@@ -79,8 +79,8 @@ namespace regolith::drivers
     mesh::BoxGeometry<dim>                      geometry;
     problem::FlowProblem<dim>                   problem;
     /// The materials of a multi-material run (none: one material, eos).
-    problem::MaterialRegions<dim>               regions;
-    postprocess::LineProbe<dim>                 line_probe;
+    problem::MaterialRegions<dim> regions;
+    postprocess::LineProbe<dim>   line_probe;
 
     unsigned int           degree;
     physics::NumericalFlux flux;

@@ -50,14 +50,14 @@ namespace regolith::physics
   class EulerSystem
   {
   public:
-    using State                                     = ConservedState<dim>;
-    static constexpr unsigned int n_components      = dim + 2;
+    using State                                = ConservedState<dim>;
+    static constexpr unsigned int n_components = dim + 2;
     static constexpr bool         has_nonconservative_terms = false;
     static constexpr bool         has_relaxation            = false;
-    using Thermodynamics                                    = PointThermodynamics;
-    using Number                                    = VectorizedNumber;
-    using StateTensor = dealii::Tensor<1, n_components, Number>;
-    using Velocity    = dealii::Tensor<1, dim, Number>;
+    using Thermodynamics = PointThermodynamics;
+    using Number         = VectorizedNumber;
+    using StateTensor    = dealii::Tensor<1, n_components, Number>;
+    using Velocity       = dealii::Tensor<1, dim, Number>;
 
     explicit EulerSystem(std::shared_ptr<const eos::EquationOfState> eos)
       : eos(std::move(eos))
@@ -129,8 +129,11 @@ namespace regolith::physics
           thermo.rho[q]         = w_q[State::density];
           thermo.e[q]           = specific_internal_energy<dim>(w_q);
         }
-      eos->pressure_and_sound_speed(
-        n, thermo.rho.data(), thermo.e.data(), p, c);
+      eos->pressure_and_sound_speed(n,
+                                    thermo.rho.data(),
+                                    thermo.e.data(),
+                                    p,
+                                    c);
     }
 
     /// Raises the sound speeds @p c of the last closure() on these points
@@ -168,8 +171,8 @@ namespace regolith::physics
       for (unsigned int q = 0; q < n; ++q)
         {
           const StateTensor w_q = w_m(q);
-          const Number e_g      = thermo.e[q] + (e_ghost[q] - e_roundtrip[q]);
-          StateTensor  w;
+          const Number      e_g = thermo.e[q] + (e_ghost[q] - e_roundtrip[q]);
+          StateTensor       w;
           w[State::density] = rho_g[q];
           Number kinetic    = Number();
           for (unsigned int d = 0; d < dim; ++d)

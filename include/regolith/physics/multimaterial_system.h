@@ -47,8 +47,8 @@ namespace regolith::physics
   class MultiMaterialSystem
   {
   public:
-    static constexpr unsigned int n_materials = n_materials_;
-    using State                               = ConservedState<dim>;
+    static constexpr unsigned int n_materials           = n_materials_;
+    using State                                         = ConservedState<dim>;
     static constexpr unsigned int first_partial_density = dim + 2;
     static constexpr unsigned int first_partial_energy =
       first_partial_density + n_materials;
@@ -95,8 +95,8 @@ namespace regolith::physics
     component_names() const
     {
       std::vector<std::string> names(dim + 2, "momentum");
-      names.front()   = "density";
-      names[dim + 1]  = "energy";
+      names.front()  = "density";
+      names[dim + 1] = "energy";
       for (const std::string prefix :
            {"partial_density_", "partial_energy_", "volume_fraction_"})
         for (unsigned int m = 0; m < n_materials; ++m)
@@ -177,7 +177,7 @@ namespace regolith::physics
     /// Each material's sound speed raised to its EOS's wave-speed bound,
     /// then the frozen mixture speed of those (frozen_sound_speed()).
     void
-    raise_to_wave_speed_bound(unsigned int n,
+    raise_to_wave_speed_bound(unsigned int    n,
                               Thermodynamics &thermo,
                               const Number *,
                               Number *c) const;
@@ -194,11 +194,12 @@ namespace regolith::physics
           s[first_volume_fraction + m] = w[first_volume_fraction + m];
           // A trace (absent) material does its volume work at the mixture
           // pressure: its own state is not resolved.
-          const Number p = dealii::compare_and_apply_mask<
-            dealii::SIMDComparison::equal>(thermo.present[m][q],
-                                           Number(1.),
-                                           thermo.p_k[m][q],
-                                           thermo.p[q]);
+          const Number p =
+            dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
+              thermo.present[m][q],
+              Number(1.),
+              thermo.p_k[m][q],
+              thermo.p[q]);
           s[first_partial_energy + m] = -w[first_volume_fraction + m] * p;
         }
       return s;
@@ -208,7 +209,7 @@ namespace regolith::physics
     /// sum_d (d_d m_d - u_d d_d rho) / rho.
     static Number
     velocity_divergence(
-      const StateTensor                                        &w,
+      const StateTensor &w,
       const dealii::Tensor<1, n_components, dealii::Tensor<1, dim, Number>>
         &grad_w)
     {
@@ -273,10 +274,11 @@ namespace regolith::physics
           for (unsigned int q = 0; q < n; ++q)
             {
               const StateTensor w_q = w_m(q);
-              const Number      y   = w_q[first_partial_density + m] /
-                                 w_q[State::density];
-              const Number e_k = thermo.e_k[m][q] + (e_ghost[q] - e_roundtrip[q]);
-              StateTensor &w   = w_g[q];
+              const Number      y =
+                w_q[first_partial_density + m] / w_q[State::density];
+              const Number e_k =
+                thermo.e_k[m][q] + (e_ghost[q] - e_roundtrip[q]);
+              StateTensor &w               = w_g[q];
               w[first_volume_fraction + m] = w_q[first_volume_fraction + m];
               w[first_partial_density + m] = y * rho_g[q];
               w[first_partial_energy + m]  = y * rho_g[q] * e_k;
@@ -333,9 +335,9 @@ namespace regolith::physics
               !std::isfinite(w[first_partial_energy + m]))
             return false;
           if (a_k >= present_fraction() &&
-              (!(m_k > 0.) ||
-               !materials.eos[m]->is_admissible(
-                 m_k / a_k, w[first_partial_energy + m] / m_k)))
+              (!(m_k > 0.) || !materials.eos[m]->is_admissible(
+                                m_k / a_k,
+                                w[first_partial_energy + m] / m_k)))
             return false;
         }
       return true;
@@ -366,8 +368,8 @@ namespace regolith::physics
     }
 
     bool
-    is_inside(const double *w, const std::array<double, n_materials> &margin)
-      const
+    is_inside(const double                          *w,
+              const std::array<double, n_materials> &margin) const
     {
       for (unsigned int m = 0; m < n_materials; ++m)
         {
@@ -399,7 +401,7 @@ namespace regolith::physics
         {
           const unsigned int ia = first_volume_fraction + m,
                              ir = first_partial_density + m;
-          const double lower_a = a_min;
+          const double lower_a  = a_min;
           if (w[ia] < lower_a && w_mean[ia] > lower_a)
             t = std::min(t, (w_mean[ia] - lower_a) / (w_mean[ia] - w[ia]));
           const double lower_r =
@@ -415,9 +417,9 @@ namespace regolith::physics
     indicator_quantity(const unsigned int n,
                        const double      *states,
                        double            *rho,
-                       double            *,
-                       double            *p,
-                       double            *) const
+                       double *,
+                       double *p,
+                       double *) const
     {
       for (unsigned int i = 0; i < n; ++i)
         {
@@ -455,10 +457,8 @@ namespace regolith::physics
           const StateTensor w_q = w(q);
           for (unsigned int m = 0; m < n_materials; ++m)
             {
-              const Number a_k =
-                std::max(w_q[first_volume_fraction + m], tiny);
-              const Number m_k =
-                std::max(w_q[first_partial_density + m], tiny);
+              const Number a_k = std::max(w_q[first_volume_fraction + m], tiny);
+              const Number m_k = std::max(w_q[first_partial_density + m], tiny);
               thermo.rho_k[m][q] = m_k / a_k;
               thermo.e_k[m][q]   = w_q[first_partial_energy + m] / m_k;
               thermo.y_k[m][q] =
@@ -491,11 +491,12 @@ namespace regolith::physics
                 w_q[first_volume_fraction + m] * thermo.present[m][q];
               // (a_k p_k would be NaN for an absent material with a NaN
               // pressure even with a_k = 0.)
-              sum += dealii::compare_and_apply_mask<
-                dealii::SIMDComparison::equal>(thermo.present[m][q],
-                                               Number(1.),
-                                               a_k * thermo.p_k[m][q],
-                                               Number());
+              sum +=
+                dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
+                  thermo.present[m][q],
+                  Number(1.),
+                  a_k * thermo.p_k[m][q],
+                  Number());
               a += a_k;
             }
           p[q]        = sum / a;

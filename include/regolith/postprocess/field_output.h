@@ -52,10 +52,11 @@ namespace regolith::postprocess
     parse_format(dealii::ParameterHandler &prm);
 
     /// With @p materials, the fields of the multi-material system.
-    FieldOutput(const std::string                           &directory,
-                std::shared_ptr<const eos::EquationOfState>  eos,
-                FieldFormat                                  format = FieldFormat::vtu,
-                std::shared_ptr<const physics::MaterialList> materials = nullptr);
+    FieldOutput(
+      const std::string                           &directory,
+      std::shared_ptr<const eos::EquationOfState>  eos,
+      FieldFormat                                  format    = FieldFormat::vtu,
+      std::shared_ptr<const physics::MaterialList> materials = nullptr);
 
     /// Writes the fields at @p time; the shock-capturing blending factor
     /// of each cell is added as cell data if given. Collective.

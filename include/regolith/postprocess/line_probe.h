@@ -9,8 +9,8 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/mapping.h>
 
-#include <regolith/physics/multimaterial_layout.h>
 #include <regolith/dg/dg_operator.h>
+#include <regolith/physics/multimaterial_layout.h>
 
 #include <string>
 #include <vector>

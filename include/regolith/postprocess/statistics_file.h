@@ -45,7 +45,7 @@ namespace regolith::postprocess
     size() const;
 
   private:
-    unsigned int n_materials = 0;
+    unsigned int  n_materials = 0;
     std::string   file_name;
     std::ofstream out;
   };

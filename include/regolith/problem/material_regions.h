@@ -71,10 +71,10 @@ namespace regolith::problem
      * (FE_DGQ^n_components(), nodal), written into @p solution.
      */
     void
-    interpolate(const dealii::Mapping<dim>    &mapping,
-                const dealii::DoFHandler<dim> &dof_handler,
-                dealii::LinearAlgebra::distributed::Vector<double> &solution)
-      const;
+    interpolate(
+      const dealii::Mapping<dim>                         &mapping,
+      const dealii::DoFHandler<dim>                      &dof_handler,
+      dealii::LinearAlgebra::distributed::Vector<double> &solution) const;
 
     /**
      * The pointwise state (the material at each point, with the other
