@@ -237,6 +237,15 @@ end
     bad_set("adaptive levels exclude the mesh",
             "Mesh refinement/Enable=true",
             "Mesh refinement/Maximum level");
+    add("interface refinement with one material",
+        base_1d,
+        {set,
+         "Mesh refinement/Enable=true",
+         set,
+         "Mesh refinement/Maximum level=5",
+         set,
+         "Mesh refinement/Criteria=interface"},
+        "'interface' needs several materials");
 
     // Initial data.
     bad_set("negative density expression",

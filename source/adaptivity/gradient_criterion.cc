@@ -6,6 +6,7 @@
 
 #include <regolith/adaptivity/gradient_criterion.h>
 #include <regolith/base/exceptions.h>
+#include <regolith/physics/conserved_state.h>
 
 #include <cmath>
 #include <functional>
@@ -64,10 +65,9 @@ namespace regolith::adaptivity
       const auto &w = context.cell_means[cell->active_cell_index()];
       if (variable == Variable::density)
         return w[0];
-      double m2 = 0.;
-      for (unsigned int d = 0; d < dim; ++d)
-        m2 += w[1 + d] * w[1 + d];
-      return context.eos.pressure(w[0], (w[dim + 1] - 0.5 * m2 / w[0]) / w[0]);
+      return context.eos.pressure(w[0],
+                                  physics::specific_internal_energy<dim>(
+                                    &w[0]));
     };
 
     // The mean and extent in direction d of the cells across face f of

@@ -19,6 +19,7 @@
 #include <regolith/adaptivity/mesh_adaptation.h>
 #include <regolith/base/exceptions.h>
 #include <regolith/dg/dof_numbering.h>
+#include <regolith/physics/multimaterial_layout.h>
 
 #include <algorithm>
 
@@ -327,12 +328,61 @@ namespace regolith::adaptivity
         [&](const typename DoFHandler<dim>::active_cell_iterator &cell,
             const Mean &mean) { means[cell->active_cell_index()] = mean; });
 
+    // Multi-material runs: the mean volume fraction of every material,
+    // the same way.
+    using Fractions = typename AdaptationContext<dim>::VolumeFractions;
+    std::vector<Fractions> fractions(n_materials > 0 ? tria.n_active_cells() :
+                                                       0,
+                                     Fractions{});
+    if (n_materials > 0)
+      {
+        const physics::MultiMaterialLayout layout{dim, n_materials};
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned())
+            {
+              fe_values.reinit(cell);
+              fe_values.get_function_values(solution, values);
+              Fractions &a      = fractions[cell->active_cell_index()];
+              double     volume = 0.;
+              for (unsigned int q = 0; q < quadrature.size(); ++q)
+                {
+                  for (unsigned int m = 0; m < n_materials; ++m)
+                    a[m] +=
+                      values[q][layout.volume_fraction(m)] * fe_values.JxW(q);
+                  volume += fe_values.JxW(q);
+                }
+              for (auto &v : a)
+                v /= volume;
+            }
+        if (is_shared(parallel_tria))
+          {
+            const ArrayView<double> all(fractions[0].data(),
+                                        fractions.size() * 3);
+            Utilities::MPI::sum(ArrayView<const double>(all.data(), all.size()),
+                                tria.get_communicator(),
+                                all);
+          }
+        else
+          GridTools::exchange_cell_data_to_ghosts<Fractions, DoFHandler<dim>>(
+            dof_handler,
+            [&](const typename DoFHandler<dim>::active_cell_iterator &cell) {
+              return std_cxx17::optional<Fractions>(
+                fractions[cell->active_cell_index()]);
+            },
+            [&](const typename DoFHandler<dim>::active_cell_iterator &cell,
+                const Fractions                                      &a) {
+              fractions[cell->active_cell_index()] = a;
+            });
+      }
+
     const AdaptationContext<dim> context{mapping,
                                          dof_handler,
                                          solution,
                                          op,
                                          eos,
-                                         means};
+                                         means,
+                                         n_materials,
+                                         fractions};
     Vector<float> indicator(tria.n_active_cells()), one(tria.n_active_cells());
     for (const auto &criterion : criteria)
       {

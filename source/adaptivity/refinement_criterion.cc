@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // SPDX-FileCopyrightText: 2026 the regolith authors
 #include <regolith/adaptivity/gradient_criterion.h>
+#include <regolith/adaptivity/interface_criterion.h>
 #include <regolith/adaptivity/refinement_criterion.h>
 #include <regolith/adaptivity/shock_indicator_criterion.h>
 #include <regolith/base/exceptions.h>
@@ -10,7 +11,7 @@ namespace regolith::adaptivity
   std::string
   refinement_criterion_names()
   {
-    return "density gradient|pressure gradient|shock indicator";
+    return "density gradient|pressure gradient|shock indicator|interface";
   }
 
 
@@ -21,6 +22,7 @@ namespace regolith::adaptivity
   {
     GradientCriterion<dim>::declare_parameters(prm, "Density gradient");
     GradientCriterion<dim>::declare_parameters(prm, "Pressure gradient");
+    InterfaceCriterion<dim>::declare_parameters(prm);
   }
 
 
@@ -41,6 +43,8 @@ namespace regolith::adaptivity
       return std::make_unique<Gradient>(Gradient::Variable::pressure,
                                         prm,
                                         "Pressure gradient");
+    if (name == "interface")
+      return std::make_unique<InterfaceCriterion<dim>>(prm);
     if (name == "shock indicator")
       return std::make_unique<ShockIndicatorCriterion<dim>>(limiter, degree);
     check_input(false,

@@ -230,13 +230,21 @@ namespace regolith::drivers
         const auto far_field = regions.conserved_state();
         for (auto &[id, state] : problem.boundaries.far_field_states)
           state = far_field;
+        adaptation.set_number_of_materials(regions.n_materials());
         if (adaptation.enabled())
           for (const auto &name : adaptation.criterion_names())
             check_input(name != "pressure gradient",
                         "Mesh refinement/Criteria",
                         "'pressure gradient' is not available with several "
-                        "materials; use density gradient or shock indicator");
+                        "materials; use density gradient, interface or shock "
+                        "indicator");
       }
+    else if (adaptation.enabled())
+      for (const auto &name : adaptation.criterion_names())
+        check_input(name != "interface",
+                    "Mesh refinement/Criteria",
+                    "'interface' needs several materials "
+                    "(Multi-material/Number of materials = 2 or 3)");
   }
 
 

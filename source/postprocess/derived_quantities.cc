@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // SPDX-FileCopyrightText: 2026 the regolith authors
+#include <regolith/physics/conserved_state.h>
 #include <regolith/postprocess/derived_quantities.h>
 
 #include <cmath>
@@ -32,10 +33,7 @@ namespace regolith::postprocess
       {
         const auto &w = inputs.solution_values[q];
         rho[q]        = w[0];
-        double m2     = 0.;
-        for (unsigned int d = 0; d < dim; ++d)
-          m2 += w[1 + d] * w[1 + d];
-        e[q] = (w[dim + 1] - 0.5 * m2 / rho[q]) / rho[q];
+        e[q]          = physics::specific_internal_energy<dim>(w.begin());
       }
     eos->pressure_and_sound_speed(n, rho.data(), e.data(), p.data(), c.data());
     eos->temperature(n, rho.data(), e.data(), T.data());
@@ -72,13 +70,12 @@ namespace regolith::postprocess
         const double *w     = inputs.solution_values[q].begin();
         auto         &out   = computed[q];
         const double  rho   = w[0];
-        double        speed = 0., m2 = 0., p = 0., a = 0., c2 = 0.;
+        double        speed = 0., p = 0., a = 0., c2 = 0.;
         out[0] = rho;
         for (unsigned int d = 0; d < dim; ++d)
           {
             out[1 + d] = w[1 + d] / rho;
             speed += out[1 + d] * out[1 + d];
-            m2 += w[1 + d] * w[1 + d];
           }
         for (unsigned int m = 0; m < n_materials; ++m)
           {
@@ -93,6 +90,12 @@ namespace regolith::postprocess
                                              &p_m,
                                              &c_m);
                 eos.temperature(1, &s.density, &s.internal_energy, &T_m);
+              }
+            // The mixture as the solver sees it: traces take no part
+            // (MultiMaterialSystem::present_fraction()).
+            if (s.density > 0. &&
+                s.volume_fraction >= materials->present_fraction())
+              {
                 p += s.volume_fraction * p_m;
                 a += s.volume_fraction;
                 c2 += w[layout.partial_density(m)] / rho * c_m * c_m;
@@ -104,7 +107,7 @@ namespace regolith::postprocess
             out[first + 3]           = T_m;
           }
         out[dim + 1] = a > 0. ? p / a : 0.;
-        out[dim + 2] = (w[dim + 1] - 0.5 * m2 / rho) / rho;
+        out[dim + 2] = physics::specific_internal_energy<dim>(&w[0]);
         out[dim + 3] = std::sqrt(c2);
         out[dim + 4] = std::sqrt(speed) / out[dim + 3];
         out[dim + 5] = std::nan("");

@@ -4,6 +4,7 @@
 
 #include <regolith/base/exceptions.h>
 #include <regolith/base/parameter_tools.h>
+#include <regolith/physics/conserved_state.h>
 #include <regolith/postprocess/line_probe.h>
 
 #include <fstream>
@@ -150,13 +151,10 @@ namespace regolith::postprocess
       {
         const auto  &w    = values[i];
         const double rho  = w[0];
-        double       u[3] = {0., 0., 0.}, m2 = 0.;
+        double       u[3] = {0., 0., 0.};
         for (unsigned int d = 0; d < dim; ++d)
-          {
-            u[d] = w[1 + d] / rho;
-            m2 += w[1 + d] * w[1 + d];
-          }
-        const double e    = (w[dim + 1] - 0.5 * m2 / rho) / rho;
+          u[d] = w[1 + d] / rho;
+        const double e    = physics::specific_internal_energy<dim>(&w[0]);
         double       x[3] = {0., 0., 0.};
         for (unsigned int d = 0; d < dim; ++d)
           x[d] = points[i][d];

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // SPDX-FileCopyrightText: 2026 the regolith authors
 #include <deal.II/base/numbers.h>
+#include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/utilities.h>
 
 #include <deal.II/fe/fe_system.h>
+#include <deal.II/lac/full_matrix.h>
 
 #include <regolith/base/exceptions.h>
 #include <regolith/eos/library.h>
@@ -301,12 +303,26 @@ namespace regolith::problem
     dealii::LinearAlgebra::distributed::Vector<double> &solution) const
   {
     using namespace dealii;
-    const unsigned int n    = n_materials();
-    const auto        &fe   = dof_handler.get_fe();
-    const auto &unit_points = fe.base_element(0).get_unit_support_points();
+    const unsigned int n  = n_materials();
+    const auto        &fe = dof_handler.get_fe();
+    // The state at the (k+1)^dim Gauss points, turned into nodal values
+    // (exact both ways): like an L2 projection, no data is taken on a cell
+    // face, where a jump of the initial data may sit, and every cell mean
+    // is a convex combination of admissible point states.
+    const auto        &base = fe.base_element(0);
+    const QGauss<dim>  gauss(base.degree + 1);
+    const unsigned int n_points = gauss.size();
+    FullMatrix<double> shape(n_points, n_points), to_nodes(n_points, n_points);
+    for (unsigned int q = 0; q < n_points; ++q)
+      for (unsigned int j = 0; j < n_points; ++j)
+        shape(q, j) = base.shape_value(j, gauss.point(q));
+    to_nodes.invert(shape);
     const unsigned int                   s = samples_per_direction;
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
-    std::vector<double>                  fraction(n), w(n_components());
+    std::vector<double>                  fraction(n);
+    std::vector<std::vector<double>>     point_states(n_points,
+                                                  std::vector<double>(
+                                                    n_components()));
 
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
@@ -327,19 +343,21 @@ namespace regolith::problem
             fraction[material_at(x)] += 1. / n_samples;
           }
 
+        for (unsigned int q = 0; q < n_points; ++q)
+          mixture_state(mapping.transform_unit_to_real_cell(cell,
+                                                            gauss.point(q)),
+                        fraction,
+                        point_states[q]);
         cell->get_dof_indices(dofs);
-        for (unsigned int node = 0; node < unit_points.size(); ++node)
+        for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
           {
-            const Point<dim> x =
-              mapping.transform_unit_to_real_cell(cell, unit_points[node]);
-            mixture_state(x, fraction, w);
-            for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-              {
-                const auto [component, base_index] =
-                  fe.system_to_component_index(i);
-                if (base_index == node && solution.in_local_range(dofs[i]))
-                  solution(dofs[i]) = w[component];
-              }
+            const auto [component, node] = fe.system_to_component_index(i);
+            if (!solution.in_local_range(dofs[i]))
+              continue;
+            double value = 0.;
+            for (unsigned int q = 0; q < n_points; ++q)
+              value += to_nodes(node, q) * point_states[q][component];
+            solution(dofs[i]) = value;
           }
       }
     solution.update_ghost_values();

@@ -75,6 +75,14 @@ namespace regolith::adaptivity
                      const mesh::BoxGeometry<dim> &geometry,
                      unsigned int                  degree);
 
+    /// Multi-material runs: the number of materials (their volume
+    /// fractions go to the criteria).
+    void
+    set_number_of_materials(const unsigned int n)
+    {
+      n_materials = n;
+    }
+
     bool
     enabled() const
     {
@@ -117,6 +125,7 @@ namespace regolith::adaptivity
     unsigned int minimum_level    = 0;
     unsigned int maximum_level    = 0;
     unsigned int initial_cycles   = 0;
+    unsigned int n_materials      = 0;
     bool         fixed_fraction   = false;
     double       refine_threshold = 0.5, coarsen_threshold = 0.1;
     double       refine_fraction = 0.1, coarsen_fraction = 0.3;

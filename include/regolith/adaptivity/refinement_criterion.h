@@ -22,14 +22,18 @@ namespace regolith::adaptivity
   /**
    * What a refinement criterion may look at: the DG solution on its
    * DoFHandler, the operator (for the shock-capturing blending factors of
-   * the last limit()), the EOS, and the mean conserved state of every
-   * locally owned and ghost cell, indexed by active_cell_index() (mesh
-   * adaptation fills it once for all criteria).
+   * the last limit()), the EOS, and the mean conserved state (the
+   * mixture's density, momentum and energy) of every locally owned and
+   * ghost cell, indexed by active_cell_index(), and in multi-material runs
+   * the mean volume fraction of each material (mesh adaptation fills both
+   * once for all criteria).
    */
   template <int dim>
   struct AdaptationContext
   {
     using Mean = std::array<double, dim + 2>;
+    /// Mean volume fractions of the (at most three) materials.
+    using VolumeFractions = std::array<double, 3>;
 
     const dealii::Mapping<dim>    &mapping;
     const dealii::DoFHandler<dim> &dof_handler;
@@ -37,6 +41,9 @@ namespace regolith::adaptivity
     const dg::DGOperatorBase<dim> &op;
     const eos::EquationOfState    &eos;
     const std::vector<Mean>       &cell_means;
+    /// 0 for one material.
+    const unsigned int                  n_materials;
+    const std::vector<VolumeFractions> &volume_fraction_means;
   };
 
 
@@ -44,8 +51,7 @@ namespace regolith::adaptivity
    * One refinement criterion: a dimensionless indicator in [0, 1] per
    * locally owned active cell; 1 asks for refinement, 0 allows coarsening.
    * MeshAdaptation takes the largest indicator of the chosen criteria.
-   * A new criterion (for example one that flags cells next to a material
-   * interface) implements this class, declares its parameters in
+   * A new criterion implements this class, declares its parameters in
    * declare_refinement_criteria_parameters() and is named in
    * refinement_criterion_names() and create_refinement_criterion().
    */

@@ -23,6 +23,7 @@ namespace regolith::dg
     for (auto *v : {&node_rho, &node_e, &node_p, &node_c, &modes})
       v->resize(n);
     node_states.resize(n * n_components);
+    node_p.resize(n * System::n_indicator_quantities);
     if (k == 0)
       return;
 
@@ -135,33 +136,40 @@ namespace regolith::dg
                                         node_e.data(),
                                         node_p.data(),
                                         node_c.data());
-              for (unsigned int j = 0; j < n; ++j)
+              // The largest modal energy of the system's quantities.
+              double energy = 0.;
+              for (unsigned int iq = 0; iq < System::n_indicator_quantities;
+                   ++iq)
                 {
-                  modes[j] = 0.;
-                  for (unsigned int i = 0; i < n; ++i)
-                    modes[j] += inverse_vandermonde(j, i) * node_p[i];
+                  const double *values = node_p.data() + iq * n;
+                  for (unsigned int j = 0; j < n; ++j)
+                    {
+                      modes[j] = 0.;
+                      for (unsigned int i = 0; i < n; ++i)
+                        modes[j] += inverse_vandermonde(j, i) * values[i];
+                    }
+                  double total = 0., top = 0., below_top = 0., second = 0.;
+                  for (unsigned int j = 0; j < n; ++j)
+                    {
+                      const double m2 = modes[j] * modes[j];
+                      total += m2;
+                      if (mode_degree[j] == k)
+                        top += m2;
+                      else
+                        below_top += m2;
+                      if (static_cast<int>(mode_degree[j]) == k - 1)
+                        second += m2;
+                    }
+                  // Hennemann et al. (2021), eq. 36. The second term (the
+                  // next-highest modes against all lower ones) needs k >= 2:
+                  // at k = 1 it is the mean over itself, 1, and would flag
+                  // every cell.
+                  if (total > 0.)
+                    energy = std::max(
+                      {energy,
+                       top / total,
+                       k >= 2 && below_top > 0. ? second / below_top : 0.});
                 }
-              double total = 0., top = 0., below_top = 0., second = 0.;
-              for (unsigned int j = 0; j < n; ++j)
-                {
-                  const double m2 = modes[j] * modes[j];
-                  total += m2;
-                  if (mode_degree[j] == k)
-                    top += m2;
-                  else
-                    below_top += m2;
-                  if (static_cast<int>(mode_degree[j]) == k - 1)
-                    second += m2;
-                }
-              // Hennemann et al. (2021), eq. 36. The second term (the
-              // next-highest modes against all lower ones) needs k >= 2: at
-              // k = 1 it is the mean over itself, 1, and would flag every
-              // cell.
-              const double energy =
-                total > 0. ?
-                  std::max(top / total,
-                           k >= 2 && below_top > 0. ? second / below_top : 0.) :
-                  0.;
               double alpha =
                 1. /
                 (1. + std::exp(-sharpness / threshold * (energy - threshold)));

@@ -648,20 +648,19 @@ namespace regolith::dg
                           thermo_m,
                           velocities.data(),
                           p_m.data());
-    if constexpr (System::has_nonconservative_terms)
-      for (unsigned int q = 0; q < n_q; ++q)
-        {
-          const StateTensor w = phi.get_value(q);
+    // submit_value() and submit_gradient() overwrite what get_value() and
+    // get_gradient() read at that point: read both first.
+    for (unsigned int q = 0; q < n_q; ++q)
+      {
+        const StateTensor w = phi.get_value(q);
+        if constexpr (System::has_nonconservative_terms)
           phi.submit_value(system.nonconservative_coefficients(w, thermo_m, q) *
                              System::velocity_divergence(w,
                                                          phi.get_gradient(q)),
                            q);
-        }
-    for (unsigned int q = 0; q < n_q; ++q)
-      phi.submit_gradient(physics::euler_flux<dim>(phi.get_value(q),
-                                                   velocities[q],
-                                                   p_m[q]),
-                          q);
+        phi.submit_gradient(physics::euler_flux<dim>(w, velocities[q], p_m[q]),
+                            q);
+      }
   }
 
 
@@ -708,17 +707,22 @@ namespace regolith::dg
                                                           normal);
     if constexpr (System::has_nonconservative_terms)
       {
-        // S div u on the face: half the jump of u.n to each side, times
-        // that side's S (doc/multimaterial.md).
-        const Number half_jump =
-          Number(0.5) *
-          ((physics::velocity<dim>(w_p) - physics::velocity<dim>(w_m)) *
-           normal);
+        // S div u on the face: each side's S times the difference between
+        // the numerical velocity flux (that of the conservative flux for a
+        // scalar 1) and that side's own u.n (doc/multimaterial.md).
+        const Number u_hat = physics::unit_scalar_flux<dim>(settings.flux,
+                                                            w_m,
+                                                            w_p,
+                                                            p_m[q],
+                                                            p_p[q],
+                                                            c_m[q],
+                                                            c_p[q],
+                                                            normal);
         submit(q,
                flux - system.nonconservative_coefficients(w_m, thermo_m, q) *
-                        half_jump,
-               flux + system.nonconservative_coefficients(w_p, thermo_p, q) *
-                        half_jump);
+                        (u_hat - physics::velocity<dim>(w_m) * normal),
+               flux - system.nonconservative_coefficients(w_p, thermo_p, q) *
+                        (u_hat - physics::velocity<dim>(w_p) * normal));
       }
     else
       submit(q, flux, flux);

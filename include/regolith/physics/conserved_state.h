@@ -57,6 +57,18 @@ namespace regolith::physics
            inverse_density;
   }
 
+  /// The same at one point stored as double[n_components] (the one place
+  /// the pointwise internal energy of the diagnostics is computed).
+  template <int dim>
+  inline double
+  specific_internal_energy(const double *w)
+  {
+    double kinetic = 0.;
+    for (unsigned int d = 0; d < dim; ++d)
+      kinetic += w[1 + d] * w[1 + d];
+    return (w[dim + 1] - 0.5 * kinetic / w[0]) / w[0];
+  }
+
 
   /**
    * Physical flux F(w) of the Euler equations with transported quantities:

@@ -196,10 +196,7 @@ namespace regolith::physics
     static double
     internal_energy(const double *w)
     {
-      double m2 = 0.;
-      for (unsigned int d = 0; d < dim; ++d)
-        m2 += w[1 + d] * w[1 + d];
-      return (w[dim + 1] - 0.5 * m2 / w[0]) / w[0];
+      return specific_internal_energy<dim>(w);
     }
 
     double
@@ -245,6 +242,9 @@ namespace regolith::physics
     {
       return 1.;
     }
+
+    /// Quantities whose modal energy the shock indicator takes.
+    static constexpr unsigned int n_indicator_quantities = 1;
 
     /**
      * The quantity of the shock indicator, rho p, at @p n points of one

@@ -29,6 +29,16 @@ namespace regolith::physics
     {
       return names.size();
     }
+
+    /// Volume fraction from which a material takes part in the mixture's
+    /// pressure, sound speed, admissibility and relaxation: below it, a
+    /// material is a trace whose density and energy are ratios of
+    /// round-off-sized numbers (100 times the floor).
+    double
+    present_fraction() const
+    {
+      return 100. * minimum_volume_fraction;
+    }
   };
 
 
@@ -89,7 +99,7 @@ namespace regolith::physics
   }
 
   /// Mixture pressure sum a_k p_k / sum a_k over the materials present
-  /// (a_k >= 100 a_min, as MultiMaterialSystem::present_fraction()).
+  /// (MaterialList::present_fraction()).
   inline double
   mixture_pressure(const MaterialList        &materials,
                    const MultiMaterialLayout &layout,
@@ -99,8 +109,7 @@ namespace regolith::physics
     for (unsigned int m = 0; m < layout.n_materials; ++m)
       {
         const MaterialPointState s = material_state(layout, m, w);
-        if (s.density > 0. &&
-            s.volume_fraction >= 100. * materials.minimum_volume_fraction)
+        if (s.density > 0. && s.volume_fraction >= materials.present_fraction())
           {
             p += s.volume_fraction *
                  materials.eos[m]->pressure(s.density, s.internal_energy);

@@ -110,14 +110,11 @@ namespace regolith::physics
       return materials;
     }
 
-    /// Volume fraction from which a material takes part in the mixture's
-    /// pressure, sound speed, admissibility and relaxation: below it, a
-    /// material is a trace whose density and energy are ratios of
-    /// round-off-sized numbers (100 times the floor a_min).
+    /// See MaterialList::present_fraction().
     double
     present_fraction() const
     {
-      return 100. * materials.minimum_volume_fraction;
+      return materials.present_fraction();
     }
 
     void
@@ -304,10 +301,7 @@ namespace regolith::physics
     static double
     internal_energy(const double *w)
     {
-      double m2 = 0.;
-      for (unsigned int d = 0; d < dim; ++d)
-        m2 += w[1 + d] * w[1 + d];
-      return (w[dim + 1] - 0.5 * m2 / w[0]) / w[0];
+      return specific_internal_energy<dim>(w);
     }
 
     /// Mixture pressure sum a_k p_k / sum a_k.
@@ -349,27 +343,54 @@ namespace regolith::physics
       return is_admissible(w);
     }
 
-    /// Per material: the limiter's distance from e_min at the mean.
-    std::array<double, n_materials>
+    /// What the limiter's energy condition compares with (from the mean).
+    struct Margin
+    {
+      /// Per material: the distance kept from e_min.
+      std::array<double, n_materials> energy{};
+      /// The lowest pressure a present material may have at a point.
+      double pressure_floor = 0.;
+    };
+
+    /**
+     * The margins at the cell mean: per material 1e-10 of its distance
+     * from e_min, and the pressure floor min(0, min_k p_k(mean)) over the
+     * materials present at the mean.
+     */
+    Margin
     admissibility_margin(const double *w_mean) const
     {
-      std::array<double, n_materials> margin{};
+      Margin margin;
       for (unsigned int m = 0; m < n_materials; ++m)
         {
           const double a_k = w_mean[first_volume_fraction + m];
           const double m_k = w_mean[first_partial_density + m];
           if (m_k > 0. && a_k >= present_fraction())
-            margin[m] =
-              1e-10 *
-              std::abs(w_mean[first_partial_energy + m] / m_k -
-                       materials.eos[m]->minimum_internal_energy(m_k / a_k));
+            {
+              const double rho_k = m_k / a_k,
+                           e_k   = w_mean[first_partial_energy + m] / m_k;
+              margin.energy[m] =
+                1e-10 *
+                std::abs(e_k -
+                         materials.eos[m]->minimum_internal_energy(rho_k));
+              margin.pressure_floor =
+                std::min(margin.pressure_floor,
+                         materials.eos[m]->pressure(rho_k, e_k));
+            }
         }
       return margin;
     }
 
+    /**
+     * Every present material with a positive partial density, above e_min
+     * with the margin, and at a pressure not below the floor: a polynomial
+     * may not put a material under tension where the cell mean has none
+     * (at a mixed point, the ratios a_k rho_k / a_k of two polynomials can
+     * be far from both neighbours' densities; a stiffened gas then admits
+     * large tensions that the mixture pressure would take over).
+     */
     bool
-    is_inside(const double                          *w,
-              const std::array<double, n_materials> &margin) const
+    is_inside(const double *w, const Margin &margin) const
     {
       for (unsigned int m = 0; m < n_materials; ++m)
         {
@@ -377,10 +398,14 @@ namespace regolith::physics
           const double m_k = w[first_partial_density + m];
           if (!(a_k >= present_fraction()))
             continue;
-          if (!(m_k > 0.) ||
-              !(w[first_partial_energy + m] / m_k >
-                materials.eos[m]->minimum_internal_energy(m_k / a_k) +
-                  margin[m]))
+          if (!(m_k > 0.))
+            return false;
+          const double rho_k = m_k / a_k,
+                       e_k   = w[first_partial_energy + m] / m_k;
+          if (!(e_k > materials.eos[m]->minimum_internal_energy(rho_k) +
+                        margin.energy[m]) ||
+              !(materials.eos[m]->pressure(rho_k, e_k) >=
+                margin.pressure_floor))
             return false;
         }
       return true;
@@ -412,20 +437,33 @@ namespace regolith::physics
       return t;
     }
 
-    /// rho p (mixture) at @p n points of one cell, for the shock indicator.
+    /// rho p and 1 + a_k of every material.
+    static constexpr unsigned int n_indicator_quantities = 1 + n_materials;
+
+    /**
+     * The shock indicator's quantities at @p n points of one cell: rho p
+     * (mixture), then 1 + a_k per material (@p q holds them one quantity
+     * after the other). The shift by 1 makes the modal energy of a_k
+     * measure its variation against 1, not against its own mean: a
+     * material interface inside a cell (a_k varying by more than about
+     * 0.1) blends the cell towards its mean like a shock, while the
+     * round-off-sized noise of a trace does not.
+     */
     void
     indicator_quantity(const unsigned int n,
                        const double      *states,
                        double            *rho,
                        double *,
-                       double *p,
+                       double *q,
                        double *) const
     {
       for (unsigned int i = 0; i < n; ++i)
         {
           const double *w = states + i * n_components;
           rho[i]          = w[0];
-          p[i]            = w[0] * pressure(w);
+          q[i]            = w[0] * pressure(w);
+          for (unsigned int m = 0; m < n_materials; ++m)
+            q[(1 + m) * n + i] = 1. + w[first_volume_fraction + m];
         }
     }
 

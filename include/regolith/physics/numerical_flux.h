@@ -148,6 +148,59 @@ namespace regolith::physics
   }
 
 
+  /**
+   * The normal flux that numerical_flux() gives a transported scalar equal
+   * to 1 on both sides (its "velocity" u^ . n): (u_- + u_+) . n / 2 for
+   * local Lax-Friedrichs, and for HLLC u_K . n outside the star region and
+   * s_star (s_K - u_K)/(s_K - s_star) inside (Toro 2009, eq. 10.39 with
+   * q = 1). A non-conservative product a div u whose face part uses it
+   * vanishes discretely wherever a is the same constant as in the
+   * conservative flux of a (Johnsen & Colonius 2006, JCP 219:715).
+   */
+  template <int dim, int n_comp, typename Number>
+  inline Number
+  unit_scalar_flux(const NumericalFlux                      type,
+                   const dealii::Tensor<1, n_comp, Number> &w_m,
+                   const dealii::Tensor<1, n_comp, Number> &w_p,
+                   const Number                            &p_m,
+                   const Number                            &p_p,
+                   const Number                            &c_m,
+                   const Number                            &c_p,
+                   const dealii::Tensor<1, dim, Number>    &normal)
+  {
+    using dealii::compare_and_apply_mask;
+    using dealii::SIMDComparison;
+    const Number u_m = velocity<dim>(w_m) * normal;
+    const Number u_p = velocity<dim>(w_p) * normal;
+    if (type != NumericalFlux::hllc)
+      return Number(0.5) * (u_m + u_p);
+    // The wave speeds of hllc_flux().
+    const Number s_m    = std::min(u_m - c_m, u_p - c_p);
+    const Number s_p    = std::max(u_m + c_m, u_p + c_p);
+    const Number mass_m = w_m[0] * (s_m - u_m);
+    const Number mass_p = w_p[0] * (s_p - u_p);
+    const Number s_star =
+      (p_p - p_m + mass_m * u_m - mass_p * u_p) / (mass_m - mass_p);
+    const Number star_m = s_star * (s_m - u_m) / (s_m - s_star);
+    const Number star_p = s_star * (s_p - u_p) / (s_p - s_star);
+    const Number zero(0.);
+    const Number right =
+      compare_and_apply_mask<SIMDComparison::greater_than>(s_p,
+                                                           zero,
+                                                           star_p,
+                                                           u_p);
+    const Number left =
+      compare_and_apply_mask<SIMDComparison::greater_than_or_equal>(s_m,
+                                                                    zero,
+                                                                    u_m,
+                                                                    star_m);
+    return compare_and_apply_mask<SIMDComparison::greater_than_or_equal>(s_star,
+                                                                         zero,
+                                                                         left,
+                                                                         right);
+  }
+
+
   /// Dispatches to the chosen flux; the branch is uniform over all lanes.
   template <int dim, int n_comp, typename Number>
   inline dealii::Tensor<1, n_comp, Number>

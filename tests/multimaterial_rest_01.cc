@@ -90,9 +90,9 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const int  status     = multimaterial_test::run(prm_text);
-  const auto statistics = multimaterial_test::read_csv("out/statistics.csv");
-  const auto probe      = multimaterial_test::last_line_probe();
+  const int  status      = multimaterial_test::run(prm_text);
+  const auto statistics  = multimaterial_test::read_csv("out/statistics.csv");
+  const auto probe       = multimaterial_test::last_line_probe();
   const std::size_t last = statistics.rows.size() - 1;
 
   double u_max = 0., dp = 0.;
@@ -102,8 +102,8 @@ main(int argc, char **argv)
       dp    = std::max(dp, std::abs(probe.get("pressure", i) / 1e5 - 1.));
       for (const std::string name : {"gas", "regolith"})
         if (probe.get("volume_fraction_" + name, i) > 0.5)
-          dp = std::max(dp,
-                        std::abs(probe.get("pressure_" + name, i) / 1e5 - 1.));
+          dp =
+            std::max(dp, std::abs(probe.get("pressure_" + name, i) / 1e5 - 1.));
     }
   const double mass0 = statistics.get("mass", 0);
   const double mass_change =
@@ -113,8 +113,8 @@ main(int argc, char **argv)
             << statistics.get("step", last) << std::endl
             << "|u| <= 1.5e-5 m/s: " << (u_max <= 1.5e-5 ? "yes" : "no")
             << std::endl
-            << "pressures within 1e-8 of 1e5 Pa: " << (dp <= 1e-8 ? "yes" : "no")
-            << std::endl
+            << "pressures within 1e-8 of 1e5 Pa: "
+            << (dp <= 1e-8 ? "yes" : "no") << std::endl
             << "|mass change| < 1e-12: " << (mass_change < 1e-12 ? "yes" : "no")
             << std::endl;
   if (std::getenv("MULTIMATERIAL_VALUES"))

@@ -12,7 +12,10 @@
 // side (0.45 < x < 0.75, between the rarefaction tail at 0.376 and the
 // contact) within 1 % of p* and u*; the contact (water volume fraction
 // 1/2) and the air shock (air density halfway between 288.168 and 50)
-// within 2 cells (0.005) of their exact positions; mass to round-off.
+// within 2 cells (0.005) of their exact positions; mass (total and per
+// material) and energy kept to 1e-9 (no wave reaches the ends; the DG
+// precursor of the rarefaction moves ~1e-10 of the water), and the momentum
+// equal to the impulse (1e9 - 1e5) Pa * t of the end pressures to 1e-8.
 #include <deal.II/base/mpi.h>
 
 #include <cstdlib>
@@ -91,14 +94,14 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::string log;
-  const int   status = multimaterial_test::run(prm_text, &log);
-  const auto  probe  = multimaterial_test::last_line_probe();
+  std::string                              log;
+  const int  status = multimaterial_test::run(prm_text, &log);
+  const auto probe  = multimaterial_test::last_line_probe();
 
   const double p_star = 1.41905e7, u_star = 482.610, t = 240e-6;
   const double contact = 0.7 + u_star * t, shock = 0.7 + 583.93 * t;
   double       p_sum = 0., u_sum = 0.;
-  unsigned int n = 0;
+  unsigned int n         = 0;
   double       x_contact = 0., x_shock = 0.;
   for (std::size_t i = 0; i < probe.rows.size(); ++i)
     {
@@ -117,6 +120,17 @@ main(int argc, char **argv)
         x_shock = x;
     }
   const double p_mean = p_sum / n, u_mean = u_sum / n;
+  // Conservation: no wave reaches the ends by t, so mass and energy stay
+  // (up to the DG precursor of the rarefaction, ~1e-10 of them), and the
+  // momentum is the impulse of the end pressures, (1e9 - 1e5) Pa * t.
+  const auto        stats  = multimaterial_test::read_csv("out/statistics.csv");
+  const std::size_t last   = stats.rows.size() - 1;
+  auto              change = [&](const std::string &name) {
+    return std::abs(stats.get(name, last) / stats.get(name, 0) - 1.);
+  };
+  const double impulse = (1e9 - 1e5) * t;
+  const bool   momentum_ok =
+    std::abs(stats.get("momentum_x", last) / impulse - 1.) < 1e-8;
 
   std::cout << "exit status " << status << std::endl
             << "star pressure within 1 % of " << p_star << ": "
@@ -129,10 +143,17 @@ main(int argc, char **argv)
             << (std::abs(x_contact - contact) < 0.005 ? "yes" : "no")
             << std::endl
             << "air shock within 0.005 of " << shock << ": "
-            << (std::abs(x_shock - shock) < 0.005 ? "yes" : "no") << std::endl;
+            << (std::abs(x_shock - shock) < 0.005 ? "yes" : "no") << std::endl
+            << "mass, water mass and energy kept to 1e-9: "
+            << (change("mass") < 1e-9 && change("mass_water") < 1e-9 &&
+                    change("mass_air") < 1e-9 && change("energy") < 1e-9 ?
+                  "yes" :
+                  "no")
+            << std::endl
+            << "momentum = impulse of the end pressures to 1e-8: "
+            << (momentum_ok ? "yes" : "no") << std::endl;
   if (std::getenv("MULTIMATERIAL_VALUES"))
-    std::cout << "p = " << p_mean << ", u = " << u_mean
-              << ", contact at " << x_contact << ", shock at " << x_shock
-              << "\n"
+    std::cout << "p = " << p_mean << ", u = " << u_mean << ", contact at "
+              << x_contact << ", shock at " << x_shock << "\n"
               << log << std::endl;
 }

@@ -12,8 +12,10 @@
 //  - water (stiffened gas 4.4, 6e8 Pa, rho 1000) | air (1.4, rho 1),
 //    u = 500 m/s, p = 1e5 Pa, t = 2 ms.
 // Checks: max |p - p0|/p0 over all quadrature points (the run's final
-// extrema) and max |u - u0|/|u0| over 201 probe points are <= 1e-10, and
-// mass changes by < 1e-12.
+// extrema) <= 1e-12 (1 + gamma pi / p0): the stiffened-gas pressure
+// (gamma - 1) rho e - gamma pi loses the digits of gamma pi / p0 = 26400
+// to cancellation; max |u - u0|/|u0| over 201 probe points <= 1e-10; mass
+// changes by < 1e-11 (the statistics file's 12 digits).
 #include <deal.II/base/mpi.h>
 
 #include <cstdlib>
@@ -25,6 +27,8 @@ namespace
   struct Case
   {
     std::string name, eos_1, eos_2, rho_1, rho_2, velocity, pressure, end;
+    /// gamma pi / p0 of the stiffest material.
+    double stiffness;
   };
 
   std::string
@@ -86,8 +90,8 @@ main(int argc, char **argv)
     "        set Gamma = 4.4\n        set Reference pressure = 6e8\n"
     "      end\n";
   const std::vector<Case> cases = {
-    {"air | helium", ideal, helium, "1", "0.138", "1", "1", "1"},
-    {"water | air", water, ideal, "1000", "1", "500", "1e5", "2e-3"}};
+    {"air | helium", ideal, helium, "1", "0.138", "1", "1", "1", 0.},
+    {"water | air", water, ideal, "1000", "1", "500", "1e5", "2e-3", 26400.}};
 
   for (const Case &c : cases)
     for (unsigned int degree = 1; degree <= 3; ++degree)
@@ -95,7 +99,8 @@ main(int argc, char **argv)
         const int    status = multimaterial_test::run(prm_text(c, degree));
         const double p0 = std::stod(c.pressure), u0 = std::stod(c.velocity);
         // Final extrema over the quadrature points: the last statistics row.
-        const auto statistics = multimaterial_test::read_csv("out/statistics.csv");
+        const auto statistics =
+          multimaterial_test::read_csv("out/statistics.csv");
         const std::size_t last = statistics.rows.size() - 1;
         const double      dp =
           std::max(std::abs(statistics.get("max_pressure", last) - p0),
@@ -112,10 +117,11 @@ main(int argc, char **argv)
 
         std::cout << c.name << ", degree " << degree << ": exit " << status
                   << ", t = " << statistics.get("time", last)
-                  << ", max |p - p0|/p0 <= 1e-10: " << (dp <= 1e-10 ? "yes" : "no")
-                  << ", max |u - u0|/u0 <= 1e-10: " << (du <= 1e-10 ? "yes" : "no")
-                  << ", |mass change| < 1e-12: "
-                  << (mass_change < 1e-12 ? "yes" : "no") << std::endl;
+                  << ", max |p - p0|/p0 <= 1e-12 (1 + gamma pi/p0): "
+                  << (dp <= 1e-12 * (1. + c.stiffness) ? "yes" : "no")
+                  << ", max |u - u0|/u0 <= 1e-10: "
+                  << (du <= 1e-10 ? "yes" : "no") << ", |mass change| < 1e-11: "
+                  << (mass_change < 1e-11 ? "yes" : "no") << std::endl;
         if (std::getenv("MULTIMATERIAL_VALUES"))
           std::cout << "  dp/p0 = " << dp << ", du/u0 = " << du
                     << ", mass change " << mass_change << std::endl;
