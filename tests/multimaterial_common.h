@@ -63,8 +63,13 @@ namespace multimaterial_test
   inline int
   run(const std::string &text, std::string *log = nullptr)
   {
-    std::filesystem::remove_all("out");
-    std::ofstream("case.prm") << text;
+    // One rank clears and writes; all run.
+    if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      {
+        std::filesystem::remove_all("out");
+        std::ofstream("case.prm") << text;
+      }
+    MPI_Barrier(MPI_COMM_WORLD);
     std::ostringstream captured;
     auto              *old    = std::cout.rdbuf(captured.rdbuf());
     const int          status = regolith::run_application({"case.prm"});

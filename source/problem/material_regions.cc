@@ -9,6 +9,7 @@
 
 #include <regolith/base/exceptions.h>
 #include <regolith/eos/library.h>
+#include <regolith/mesh/surface_shape.h>
 #include <regolith/problem/material_regions.h>
 
 #include <cmath>
@@ -89,6 +90,23 @@ namespace regolith::problem
           "constant r); box: 'min(min(x - x0, x1 - x), min(y - y0, y1 - "
           "y))'; union max(f, g), intersection min(f, g), difference min(f, "
           "-g).");
+        prm.declare_entry(
+          "Shape file",
+          "",
+          Patterns::Anything(),
+          "Optional closed surface (Wavefront .obj or .stl, e.g. an "
+          "asteroid shape model): the material is where Region > 0 and "
+          "inside this surface (set Region = 1 for the shape alone). In 2D "
+          "and 1D the plane z = 0 (and y = 0) cuts the surface.");
+        prm.declare_entry("Shape scale",
+                          "1",
+                          Patterns::Double(0.),
+                          "Factor from the file's units to metres (> 0).");
+        prm.declare_entry("Shape offset",
+                          "0, 0, 0",
+                          Patterns::List(Patterns::Double(), 3, 3),
+                          "Where the file's origin goes, x, y, z in metres "
+                          "(after scaling).");
         prm.enter_subsection("Equation of state");
         eos::declare_parameters(prm);
         prm.leave_subsection();
@@ -123,6 +141,7 @@ namespace regolith::problem
     samples_per_direction = prm.get_integer("Sub-cell samples");
     regions.clear();
     states.clear();
+    shapes.clear();
     const std::string variables = dim == 1 ? "x" : (dim == 2 ? "x,y" : "x,y,z");
     for (unsigned int m = 0; m < n; ++m)
       {
@@ -164,6 +183,26 @@ namespace regolith::problem
                              variables + ": " + Utilities::trim(info.str()));
           }
         regions.push_back(std::move(region));
+
+        const std::string shape_file = Utilities::trim(prm.get("Shape file"));
+        check_input(m == 0 ? shape_file.empty() : true,
+                    path + "/Shape file",
+                    "Material 1 fills what the others leave (the "
+                    "background); give the shape to a later material");
+        if (shape_file.empty())
+          shapes.push_back(nullptr);
+        else
+          {
+            const double scale = prm.get_double("Shape scale");
+            check_input(scale > 0., path + "/Shape scale", "must be > 0");
+            const auto offset = Utilities::string_to_double(
+              Utilities::split_string_list(prm.get("Shape offset")));
+            shapes.push_back(std::make_shared<const mesh::SurfaceShape>(
+              shape_file,
+              scale,
+              Point<3>(offset[0], offset[1], offset[2]),
+              path + "/Shape file"));
+          }
 
         prm.enter_subsection("Equation of state");
         materials.eos.push_back(eos::create(prm, path + "/Equation of state"));
@@ -249,7 +288,17 @@ namespace regolith::problem
     unsigned int owner = 0;
     for (unsigned int m = 1; m < n_materials(); ++m)
       if (regions[m]->value(x) > 0.)
-        owner = m;
+        {
+          if (shapes[m])
+            {
+              dealii::Point<3> x3;
+              for (unsigned int d = 0; d < dim; ++d)
+                x3[d] = x[d];
+              if (!shapes[m]->inside(x3))
+                continue;
+            }
+          owner = m;
+        }
     return owner;
   }
 

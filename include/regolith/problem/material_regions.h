@@ -17,6 +17,11 @@
 #include <string>
 #include <vector>
 
+namespace regolith::mesh
+{
+  class SurfaceShape;
+}
+
 namespace regolith::problem
 {
   /// Most materials of one run (each count is its own compiled system).
@@ -102,5 +107,7 @@ namespace regolith::problem
     physics::MaterialList                                     materials;
     std::vector<std::unique_ptr<dealii::FunctionParser<dim>>> regions;
     std::vector<std::unique_ptr<ExpressionSolution<dim>>>     states;
+    /// Per material: its shape model, or null.
+    std::vector<std::shared_ptr<const mesh::SurfaceShape>> shapes;
   };
 } // namespace regolith::problem
