@@ -6,12 +6,14 @@
 // (scripts/make_shape_models.py).
 //  - the volume enclosed by each surface (divergence theorem) against the
 //    volume of the points the winding-number test puts inside, on a grid
-//    of 40^3 points over the bounding box: within 0.5 %;
+//    of 64^3 points over the bounding box: within 0.5 %;
 //  - the sphere's enclosed volume against 4 pi / 3: within 0.5 %;
 //  - a 2D two-material run whose second material is the sphere scaled by
 //    0.25 and centred at (0.5, 0.5) (the plane z = 0 cuts a disc of area
 //    pi / 16) on 32 x 32 cells with 8 x 8 samples each: its volume in
 //    statistics.csv within 0.5 % of pi / 16 (on 1 and 2 ranks);
+//  - an ASCII STL of a cube (independent facets), scaled and moved:
+//    volume 8, inside and outside points;
 //  - an open surface (one triangle) and a missing file are input errors
 //    naming the parameter.
 #include <deal.II/base/mpi.h>
@@ -19,6 +21,7 @@
 #include <regolith/base/exceptions.h>
 #include <regolith/mesh/surface_shape.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 
@@ -29,7 +32,7 @@ namespace
   double
   sampled_volume(const regolith::mesh::SurfaceShape &shape)
   {
-    const unsigned int n     = 40;
+    const unsigned int n     = 64;
     const auto        &lower = shape.lower_corner();
     const auto        &upper = shape.upper_corner();
     double             cell  = 1.;
@@ -130,6 +133,43 @@ main(int argc, char **argv)
             << std::endl;
   if (std::getenv("MULTIMATERIAL_VALUES"))
     std::cout << "  area " << volume << std::endl;
+
+  // An ASCII STL (independent facets, repeated vertices): the unit cube.
+  {
+    std::ofstream stl("cube.stl");
+    stl << "solid cube\n";
+    const int faces[6][4][3] = {{{0, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}},
+                                {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
+                                {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}},
+                                {{0, 1, 0}, {0, 1, 1}, {1, 1, 1}, {1, 1, 0}},
+                                {{0, 0, 0}, {0, 0, 1}, {0, 1, 1}, {0, 1, 0}},
+                                {{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {1, 0, 1}}};
+    for (const auto &f : faces)
+      for (const auto &tri :
+           {std::array<int, 3>{{0, 1, 2}}, std::array<int, 3>{{0, 2, 3}}})
+        {
+          stl << "facet normal 0 0 0\nouter loop\n";
+          for (const int c : tri)
+            stl << "vertex " << f[c][0] << " " << f[c][1] << " " << f[c][2]
+                << "\n";
+          stl << "endloop\nendfacet\n";
+        }
+    stl << "endsolid cube\n";
+  }
+  {
+    const regolith::mesh::SurfaceShape cube("cube.stl",
+                                            2.,
+                                            dealii::Point<3>(-1, -1, -1),
+                                            "Shape file");
+    std::cout << "cube.stl scaled by 2: " << cube.n_triangles()
+              << " triangles, volume 8 to 1e-12: "
+              << (std::abs(cube.enclosed_volume() - 8.) < 1e-12 ? "yes" : "no")
+              << ", centre inside: "
+              << (cube.inside(dealii::Point<3>(0.1, 0.2, 0.3)) ? "yes" : "no")
+              << ", (1.1, 0, 0) outside: "
+              << (cube.inside(dealii::Point<3>(1.1, 0, 0)) ? "no" : "yes")
+              << std::endl;
+  }
 
   std::ofstream("open.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
   for (const std::string file : {"open.obj", "missing.obj"})

@@ -136,6 +136,69 @@ namespace regolith::physics
           }
       }
 
+    // Unresolved materials (present, but below 100 times the presence
+    // fraction, 1e-4 by default) do not carry a trustworthy energy of their
+    // own: a polynomial's ratio a_k rho_k e_k / a_k rho_k of round-off-
+    // sized numbers. They take the pressure of the resolved materials at
+    // the point (the instantaneous-relaxation limit); the energy reset
+    // below then makes the sum match the mixture energy again.
+    {
+      const Number a_resolved(100. * present_fraction());
+      material_states(n, states, t);
+      for (unsigned int m = 0; m < n_materials; ++m)
+        materials.eos[m]->pressure(n,
+                                   t.rho_k[m].data(),
+                                   t.e_k[m].data(),
+                                   t.p_k[m].data());
+      for (unsigned int q = 0; q < n; ++q)
+        {
+          Number sum = Number(), a = Number();
+          for (unsigned int m = 0; m < n_materials; ++m)
+            {
+              const Number resolved =
+                greater(w[q][first_volume_fraction + m], a_resolved);
+              sum +=
+                select(resolved, w[q][first_volume_fraction + m] * t.p_k[m][q]);
+              a += select(resolved, w[q][first_volume_fraction + m]);
+            }
+          // p_ref in t.p; 0 where no material is resolved (never used).
+          t.p[q] = select(greater(a, tiny), sum / a);
+        }
+      for (unsigned int m = 0; m < n_materials; ++m)
+        {
+          materials.eos[m]->internal_energy(n,
+                                            t.rho_k[m].data(),
+                                            t.p.data(),
+                                            e_ghost.data());
+          materials.eos[m]->minimum_internal_energy(n,
+                                                    t.rho_k[m].data(),
+                                                    e_roundtrip.data());
+          for (unsigned int q = 0; q < n; ++q)
+            {
+              const Number a_k = w[q][first_volume_fraction + m];
+              Number pinned = present(q, m) * (one - greater(a_k, a_resolved));
+              Number resolved_elsewhere = Number();
+              for (unsigned int j = 0; j < n_materials; ++j)
+                resolved_elsewhere =
+                  std::max(resolved_elsewhere,
+                           greater(w[q][first_volume_fraction + j],
+                                   a_resolved));
+              // Only where some material is resolved and the new energy
+              // is admissible (finite and above e_min: greater() is false
+              // for NaN).
+              pinned = pinned * resolved_elsewhere *
+                       greater(e_ghost[q], e_roundtrip[q]);
+              Number &energy = w[q][first_partial_energy + m];
+              energy =
+                dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
+                  pinned,
+                  one,
+                  std::max(w[q][first_partial_density + m], zero) * e_ghost[q],
+                  energy);
+            }
+        }
+    }
+
     // Energy reset: the material energies add up to the mixture's, shared
     // in proportion to a_k rho_k / (dp_k/de_k).
     material_states(n, states, t);

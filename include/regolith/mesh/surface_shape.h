@@ -4,30 +4,26 @@
 
 #include <deal.II/base/point.h>
 
-#include <array>
+#include <memory>
 #include <string>
-#include <vector>
 
 namespace regolith::mesh
 {
   /**
-   * A closed triangulated surface read from a shape-model file (Wavefront
-   * OBJ: `v` and `f` lines, polygons split into fans; STL: ASCII or
-   * binary), for material regions such as an asteroid's body. A point is
-   * inside where the generalized winding number of the surface (the sum of
-   * the triangles' solid angles over 4 pi; Van Oosterom & Strackee 1983,
-   * IEEE Trans. Biomed. Eng. 30:125) exceeds 1/2, which does not depend
-   * on the orientation of the triangles. Points outside the bounding box
-   * are outside without the sum.
+   * A closed surface read from a shape-model file (Wavefront OBJ or STL,
+   * ASCII or binary) through CGAL, for material regions such as an
+   * asteroid's body: CGAL reads the polygon soup, merges repeated
+   * vertices, orients the faces consistently and builds a surface mesh;
+   * inside() asks CGAL::Side_of_triangle_mesh (an AABB tree, O(log n) per
+   * point). Points outside the bounding box are outside at once.
    */
   class SurfaceShape
   {
   public:
     /**
      * Reads @p file and maps every vertex v to scale * v + offset. Errors
-     * (unreadable file, no triangles, a surface that is not closed: an
-     * edge not shared by exactly two triangles) throw InputError naming
-     * @p parameter.
+     * (unreadable file, no polygons, a surface that is not closed or
+     * cannot be oriented) throw InputError naming @p parameter.
      */
     SurfaceShape(const std::string      &file,
                  double                  scale,
@@ -37,14 +33,15 @@ namespace regolith::mesh
     bool
     inside(const dealii::Point<3> &x) const;
 
-    /// sum over triangles of x . n / 3 (divergence theorem), > 0.
+    /// The volume the surface encloses (divergence theorem), > 0.
     double
     enclosed_volume() const;
 
+    /// Triangles after CGAL's triangulation of the faces.
     unsigned int
     n_triangles() const
     {
-      return triangles.size();
+      return n_faces;
     }
 
     const dealii::Point<3> &
@@ -59,7 +56,10 @@ namespace regolith::mesh
     }
 
   private:
-    std::vector<std::array<dealii::Point<3>, 3>> triangles;
-    dealii::Point<3>                             lower, upper;
+    struct Implementation;
+    std::shared_ptr<const Implementation> shape;
+    unsigned int                          n_faces = 0;
+    double                                volume  = 0.;
+    dealii::Point<3>                      lower, upper;
   };
 } // namespace regolith::mesh
