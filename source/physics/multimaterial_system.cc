@@ -136,12 +136,13 @@ namespace regolith::physics
           }
       }
 
-    // Unresolved materials (present, but below 100 times the presence
-    // fraction, 1e-4 by default) do not carry a trustworthy energy of their
+    // Unresolved materials (below 100 times the presence fraction, 1e-4 by
+    // default, traces included) do not carry a trustworthy energy of their
     // own: a polynomial's ratio a_k rho_k e_k / a_k rho_k of round-off-
     // sized numbers. They take the pressure of the resolved materials at
-    // the point (the instantaneous-relaxation limit); the energy reset
-    // below then makes the sum match the mixture energy again.
+    // the point (the instantaneous-relaxation limit), so that no mean of a
+    // material that becomes present holds a negative energy. The energy
+    // reset below then makes the sum match the mixture energy again.
     {
       const Number a_resolved(100. * present_fraction());
       material_states(n, states, t);
@@ -176,24 +177,27 @@ namespace regolith::physics
           for (unsigned int q = 0; q < n; ++q)
             {
               const Number a_k = w[q][first_volume_fraction + m];
-              Number pinned = present(q, m) * (one - greater(a_k, a_resolved));
+              Number pinned = one - greater(a_k, a_resolved);
               Number resolved_elsewhere = Number();
               for (unsigned int j = 0; j < n_materials; ++j)
                 resolved_elsewhere =
                   std::max(resolved_elsewhere,
                            greater(w[q][first_volume_fraction + j],
                                    a_resolved));
-              // Only where some material is resolved and the new energy
-              // is admissible (finite and above e_min: greater() is false
-              // for NaN).
+              // Only where some material is resolved, the material has
+              // mass and the new energy is admissible (finite and above
+              // e_min: greater() is false for NaN). A negative partial
+              // density (a trace's oscillation) keeps its energy: the ratio
+              // of the two is still the transported one.
               pinned = pinned * resolved_elsewhere *
+                       greater(w[q][first_partial_density + m], zero) *
                        greater(e_ghost[q], e_roundtrip[q]);
               Number &energy = w[q][first_partial_energy + m];
               energy =
                 dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
                   pinned,
                   one,
-                  std::max(w[q][first_partial_density + m], zero) * e_ghost[q],
+                  w[q][first_partial_density + m] * e_ghost[q],
                   energy);
             }
         }
