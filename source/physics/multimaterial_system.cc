@@ -167,6 +167,23 @@ namespace regolith::physics
         }
       for (unsigned int m = 0; m < n_materials; ++m)
         {
+          // The density m_k / a_k where both have the same sign (a
+          // trace's oscillation below zero keeps its ratio), 1 elsewhere;
+          // t.y_k marks where it is defined.
+          for (unsigned int q = 0; q < n; ++q)
+            {
+              const Number a_k = w[q][first_volume_fraction + m],
+                           m_k = w[q][first_partial_density + m];
+              const Number defined =
+                greater(a_k * m_k, zero) * greater(std::abs(a_k), tiny);
+              t.y_k[m][q] = defined;
+              t.rho_k[m][q] =
+                dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
+                  defined,
+                  one,
+                  m_k / a_k,
+                  one);
+            }
           materials.eos[m]->internal_energy(n,
                                             t.rho_k[m].data(),
                                             t.p.data(),
@@ -176,28 +193,35 @@ namespace regolith::physics
                                                     e_roundtrip.data());
           for (unsigned int q = 0; q < n; ++q)
             {
-              const Number a_k = w[q][first_volume_fraction + m];
-              Number pinned = one - greater(a_k, a_resolved);
-              Number resolved_elsewhere = Number();
+              const Number a_k                = w[q][first_volume_fraction + m];
+              Number       pinned             = one - greater(a_k, a_resolved);
+              Number       resolved_elsewhere = Number();
               for (unsigned int j = 0; j < n_materials; ++j)
                 resolved_elsewhere =
                   std::max(resolved_elsewhere,
                            greater(w[q][first_volume_fraction + j],
                                    a_resolved));
-              // Only where some material is resolved, the material has
-              // mass and the new energy is admissible (finite and above
-              // e_min: greater() is false for NaN). A negative partial
-              // density (a trace's oscillation) keeps its energy: the ratio
-              // of the two is still the transported one.
-              pinned = pinned * resolved_elsewhere *
-                       greater(w[q][first_partial_density + m], zero) *
-                       greater(e_ghost[q], e_roundtrip[q]);
+              // Where some material is resolved: a defined density and an
+              // admissible new energy (finite, above e_min: greater() is
+              // false for NaN) give m_k e(rho_k, p_ref), so that the energy
+              // keeps the sign of the mass and a cell mean with positive
+              // mass has a positive energy; a mass and volume of opposite
+              // signs (no density) hold no energy.
+              const Number unresolved = pinned * resolved_elsewhere;
+              pinned =
+                unresolved * t.y_k[m][q] * greater(e_ghost[q], e_roundtrip[q]);
               Number &energy = w[q][first_partial_energy + m];
               energy =
                 dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
                   pinned,
                   one,
                   w[q][first_partial_density + m] * e_ghost[q],
+                  energy);
+              energy =
+                dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
+                  unresolved * (one - t.y_k[m][q]),
+                  one,
+                  zero,
                   energy);
             }
         }
