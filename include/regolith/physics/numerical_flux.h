@@ -81,6 +81,37 @@ namespace regolith::physics
   }
 
 
+  /// The wave speeds of the HLLC flux: normal velocities, the Davis/Einfeldt
+  /// estimates s_- and s_+ and the contact speed (Toro 2009, eq. 10.37).
+  template <typename Number>
+  struct HllcWaveSpeeds
+  {
+    Number u_m, u_p, s_m, s_p, s_star;
+  };
+
+  template <int dim, int n_comp, typename Number>
+  inline HllcWaveSpeeds<Number>
+  hllc_wave_speeds(const dealii::Tensor<1, n_comp, Number> &w_m,
+                   const dealii::Tensor<1, n_comp, Number> &w_p,
+                   const Number                            &p_m,
+                   const Number                            &p_p,
+                   const Number                            &c_m,
+                   const Number                            &c_p,
+                   const dealii::Tensor<1, dim, Number>    &normal)
+  {
+    HllcWaveSpeeds<Number> s;
+    s.u_m               = velocity<dim>(w_m) * normal;
+    s.u_p               = velocity<dim>(w_p) * normal;
+    s.s_m               = std::min(s.u_m - c_m, s.u_p - c_p);
+    s.s_p               = std::max(s.u_m + c_m, s.u_p + c_p);
+    const Number mass_m = w_m[0] * (s.s_m - s.u_m);
+    const Number mass_p = w_p[0] * (s.s_p - s.u_p);
+    s.s_star =
+      (p_p - p_m + mass_m * s.u_m - mass_p * s.u_p) / (mass_m - mass_p);
+    return s;
+  }
+
+
   /**
    * HLLC flux (Toro, Spruce & Speares 1994; Toro 2009 §10.4) with the
    * Davis/Einfeldt wave-speed estimates
@@ -100,18 +131,9 @@ namespace regolith::physics
   {
     using dealii::compare_and_apply_mask;
     using dealii::SIMDComparison;
-    using std::max;
-    using std::min;
 
-    const Number u_m = velocity<dim>(w_m) * normal;
-    const Number u_p = velocity<dim>(w_p) * normal;
-    const Number s_m = min(u_m - c_m, u_p - c_p);
-    const Number s_p = max(u_m + c_m, u_p + c_p);
-
-    const Number mass_m = w_m[0] * (s_m - u_m);
-    const Number mass_p = w_p[0] * (s_p - u_p);
-    const Number s_star =
-      (p_p - p_m + mass_m * u_m - mass_p * u_p) / (mass_m - mass_p);
+    const auto [u_m, u_p, s_m, s_p, s_star] =
+      hllc_wave_speeds<dim>(w_m, w_p, p_m, p_p, c_m, c_p, normal);
 
     const auto f_m = euler_normal_flux<dim>(w_m, p_m, normal);
     const auto f_p = euler_normal_flux<dim>(w_p, p_p, normal);
@@ -170,17 +192,11 @@ namespace regolith::physics
   {
     using dealii::compare_and_apply_mask;
     using dealii::SIMDComparison;
-    const Number u_m = velocity<dim>(w_m) * normal;
-    const Number u_p = velocity<dim>(w_p) * normal;
     if (type != NumericalFlux::hllc)
-      return Number(0.5) * (u_m + u_p);
-    // The wave speeds of hllc_flux().
-    const Number s_m    = std::min(u_m - c_m, u_p - c_p);
-    const Number s_p    = std::max(u_m + c_m, u_p + c_p);
-    const Number mass_m = w_m[0] * (s_m - u_m);
-    const Number mass_p = w_p[0] * (s_p - u_p);
-    const Number s_star =
-      (p_p - p_m + mass_m * u_m - mass_p * u_p) / (mass_m - mass_p);
+      return Number(0.5) *
+             ((velocity<dim>(w_m) + velocity<dim>(w_p)) * normal);
+    const auto [u_m, u_p, s_m, s_p, s_star] =
+      hllc_wave_speeds<dim>(w_m, w_p, p_m, p_p, c_m, c_p, normal);
     const Number star_m = s_star * (s_m - u_m) / (s_m - s_star);
     const Number star_p = s_star * (s_p - u_p) / (s_p - s_star);
     const Number zero(0.);
