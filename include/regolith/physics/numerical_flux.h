@@ -193,8 +193,7 @@ namespace regolith::physics
     using dealii::compare_and_apply_mask;
     using dealii::SIMDComparison;
     if (type != NumericalFlux::hllc)
-      return Number(0.5) *
-             ((velocity<dim>(w_m) + velocity<dim>(w_p)) * normal);
+      return Number(0.5) * ((velocity<dim>(w_m) + velocity<dim>(w_p)) * normal);
     const auto [u_m, u_p, s_m, s_p, s_star] =
       hllc_wave_speeds<dim>(w_m, w_p, p_m, p_p, c_m, c_p, normal);
     const Number star_m = s_star * (s_m - u_m) / (s_m - s_star);
