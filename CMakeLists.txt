@@ -44,7 +44,7 @@ endforeach()
 
 foreach(dim RANGE 1 ${REGOLITH_MAX_MULTIMATERIAL_DIM})
   foreach(degree RANGE 1 ${REGOLITH_MAX_MULTIMATERIAL_DEGREE})
-    foreach(materials 2 3)
+    foreach(materials 1 2 3)
       set(_file ${CMAKE_BINARY_DIR}/instantiations/multimaterial_operator_${dim}d_p${degree}_m${materials}.cc)
       configure_file(${CMAKE_SOURCE_DIR}/source/dg/multimaterial_operator.inst.in ${_file} @ONLY)
       list(APPEND REGOLITH_INSTANTIATIONS ${_file})

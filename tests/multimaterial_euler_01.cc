@@ -1,19 +1,23 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // SPDX-FileCopyrightText: 2026 the regolith authors
 //
-// The multi-material system with one gas is a discretization of the Euler
-// equations: Sod's shock tube (1D, x0 = 0.5, t = 0.2, outflow ends, HLLC,
-// SSP RK3, Courant 0.5, indicator blending) at degrees 1-3, once with the
-// Euler system and once with the multi-material system holding the whole
-// tube in one ideal gas and a second copy of it, at rest, in x > 0.9
-// (where no wave arrives by t = 0.2). The two differ only in where the
-// pressure comes from (the mixture energy vs the material energies, equal
-// at the Gauss points after each stage's energy reset, not between them),
-// an O(h^(k+1)) difference in smooth flow that is largest at the shock.
-// Checks, on 128 and 256 cells: the L1 difference of the density profiles
-// (513 probe points) is below 1e-3 on 128 cells (1/875 of the density jump
-// over the unit tube) and shrinks by at least 1.5 under refinement; no
-// mass moves from one material to the other.
+// The multi-material system reduces to the Euler system: Sod's shock tube
+// (1D, x0 = 0.5, t = 0.2, outflow ends, HLLC, SSP RK3, Courant 0.5,
+// indicator blending and positivity limiter) at degrees 1-3 on 128 cells,
+// with the Euler system and with the multi-material system holding
+//  - one material (Number of materials = 1): where a material is alone its
+//    pressure comes from the mixture's conservative energy, so the two runs
+//    are the same discretization up to the order of operations. At degree
+//    2 they agree to the probe's 10 digits; at degrees 1 and 3 the shock
+//    indicator's cut-off (alpha < alpha_min -> 0) switches in a cell on
+//    the round-off difference between rho p computed the two ways, and the
+//    runs part by an L1 density difference of 3e-6. Check: L1 density
+//    difference <= 1e-5 (printed: whether it is also <= 1e-12);
+//  - the same gas twice, the second at rest in x > 0.9 (where no wave
+//    arrives by t = 0.2) and a trace (volume fraction 1e-8) elsewhere: the
+//    traces' mass and the blended second material add to that: L1 density
+//    difference <= 1e-5, and no mass moves from one material to the other
+//    (< 1e-11).
 #include "multimaterial_common.h"
 
 namespace
@@ -30,7 +34,8 @@ namespace
            "subsection Discretization\n  set Polynomial degree = " +
            std::to_string(degree) +
            "\n  set Numerical flux = HLLC\nend\n"
-           "subsection Shock capturing\n  set Indicator blending = true\nend\n"
+           "subsection Shock capturing\n  set Indicator blending = true\n"
+           "  set Positivity limiter = true\nend\n"
            "subsection Time stepping\n  set Scheme = SSP RK3\n"
            "  set Courant number = 0.5\n  set End time = 0.2\nend\n"
            "subsection Output\n  set Output directory = out\n"
@@ -50,7 +55,7 @@ namespace
   }
 
   std::string
-  two_gases(const unsigned int degree, const unsigned int refinements)
+  gases(const unsigned int n, const unsigned int degree)
   {
     auto gas = [](const unsigned int index,
                   const std::string &name,
@@ -65,10 +70,10 @@ namespace
              density + "\n      set Pressure = " + pressure +
              "\n    end\n  end\n";
     };
-    return common(degree, refinements) +
-           "subsection Multi-material\n  set Number of materials = 2\n" +
+    return common(degree, 7) + "subsection Multi-material\n" +
+           "  set Number of materials = " + std::to_string(n) + "\n" +
            gas(1, "left", "1", "if(x < 0.5, 1, 0.125)", "if(x < 0.5, 1, 0.1)") +
-           gas(2, "right", "x - 0.9", "0.125", "0.1") + "end\n";
+           (n == 2 ? gas(2, "right", "x - 0.9", "0.125", "0.1") : "") + "end\n";
   }
 
   struct Result
@@ -95,38 +100,40 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   for (unsigned int degree = 1; degree <= 3; ++degree)
     {
-      double      difference[2];
-      bool        ran = true, mass_kept = true;
-      std::size_t points = 0;
-      for (unsigned int level = 0; level < 2; ++level)
+      const Result reference = run(euler(degree, 7));
+      const Result one       = run(gases(1, degree));
+      const Result two       = run(gases(2, degree));
+      const bool   ran       = reference.status == 0 && one.status == 0 &&
+                       two.status == 0 && reference.probe.rows.size() == 513 &&
+                       one.probe.rows.size() == 513 &&
+                       two.probe.rows.size() == 513;
+      double l1_one = 0., l1 = 0.;
+      // Trapezoidal rule over the uniformly spaced probe points.
+      for (std::size_t i = 0; ran && i < 513; ++i)
         {
-          const Result a = run(euler(degree, 7 + level));
-          const Result b = run(two_gases(degree, 7 + level));
-          ran            = ran && a.status == 0 && b.status == 0;
-          points         = std::min(a.probe.rows.size(), b.probe.rows.size());
-          // Trapezoidal rule over the uniformly spaced probe points.
-          double l1 = 0.;
-          for (std::size_t i = 0; i < points; ++i)
-            l1 +=
-              (i == 0 || i + 1 == points ? 0.5 : 1.) *
-              std::abs(a.probe.get("density", i) - b.probe.get("density", i));
-          difference[level]      = l1 / (points - 1.);
-          const std::size_t last = b.statistics.rows.size() - 1;
-          for (const std::string name : {"mass_left", "mass_right"})
-            mass_kept = mass_kept && std::abs(b.statistics.get(name, last) -
-                                              b.statistics.get(name, 0)) <=
-                                       1e-11 * b.statistics.get(name, 0);
+          const double weight = (i == 0 || i == 512 ? 0.5 : 1.) / 512.;
+          l1 += weight * std::abs(reference.probe.get("density", i) -
+                                  two.probe.get("density", i));
+          l1_one += weight * std::abs(reference.probe.get("density", i) -
+                                      one.probe.get("density", i));
         }
+      bool              mass_kept = true;
+      const std::size_t last      = two.statistics.rows.size() - 1;
+      for (const std::string name : {"mass_left", "mass_right"})
+        mass_kept = mass_kept && std::abs(two.statistics.get(name, last) -
+                                          two.statistics.get(name, 0)) <=
+                                   1e-11 * two.statistics.get(name, 0);
       std::cout << "degree " << degree << ": runs "
-                << (ran && points == 513 ? "complete" : "failed")
-                << ", L1 difference on 128 cells < 1e-3: "
-                << (difference[0] < 1e-3 ? "yes" : "no")
-                << ", shrinks by >= 1.5 on 256 cells: "
-                << (difference[1] * 1.5 <= difference[0] ? "yes" : "no")
+                << (ran ? "complete" : "failed")
+                << ", one material: L1 difference <= 1e-5: "
+                << (ran && l1_one <= 1e-5 ? "yes" : "no")
+                << " (<= 1e-12: " << (ran && l1_one <= 1e-12 ? "yes" : "no")
+                << "), two copies: L1 difference <= 1e-5: "
+                << (ran && l1 <= 1e-5 ? "yes" : "no")
                 << ", material masses kept: " << (mass_kept ? "yes" : "no")
                 << std::endl;
       if (std::getenv("MULTIMATERIAL_VALUES"))
-        std::cout << "  L1 differences " << difference[0] << " "
-                  << difference[1] << std::endl;
+        std::cout << "  one material: " << l1_one << ", two: " << l1
+                  << std::endl;
     }
 }

@@ -46,7 +46,7 @@ namespace regolith::dg
             return create_multimaterial<dim, degree, n_materials + 1>(requested,
                                                                       settings);
           else if constexpr (degree < REGOLITH_MAX_MULTIMATERIAL_DEGREE)
-            return create_multimaterial<dim, degree + 1, 2>(requested,
+            return create_multimaterial<dim, degree + 1, 1>(requested,
                                                             settings);
           throw InputError(
             "Parameter <Discretization/Polynomial degree>: " +
@@ -64,7 +64,7 @@ namespace regolith::dg
                      const OperatorSettings<dim> &settings)
   {
     if (settings.materials.size() > 0)
-      return create_multimaterial<dim, 1, 2>(degree, settings);
+      return create_multimaterial<dim, 1, 1>(degree, settings);
     return create_for_degree<dim, 0>(degree, settings);
   }
 

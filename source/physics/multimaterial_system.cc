@@ -276,8 +276,13 @@ namespace regolith::physics
             sum += w[q][first_partial_energy + m];
             weights += t.y_k[m][q];
           }
-        Number       accept = greater(weights, tiny);
-        const Number dp     = select(accept, (rho_e - sum) / weights);
+        // Not where the mixture's internal energy is a small difference of
+        // large numbers (dual-energy switch, material_state()).
+        Number accept = greater(weights, tiny) *
+                        greater(rho_e,
+                                Number(materials.dual_energy_threshold) *
+                                  w[q][State::energy]);
+        const Number dp = select(accept, (rho_e - sum) / weights);
         // Where the reset would take a present material out of its EOS's
         // admissible set (an oscillating kinetic energy makes the pointwise
         // mixture energy unreliable), the energies stay as they are and the
@@ -382,10 +387,13 @@ namespace regolith::physics
     unsigned int,                                                        \
     const Thermodynamics &,                                              \
     Number *) const;
+  REGOLITH_INSTANTIATE(1, 1)
   REGOLITH_INSTANTIATE(1, 2)
   REGOLITH_INSTANTIATE(1, 3)
+  REGOLITH_INSTANTIATE(2, 1)
   REGOLITH_INSTANTIATE(2, 2)
   REGOLITH_INSTANTIATE(2, 3)
+  REGOLITH_INSTANTIATE(3, 1)
   REGOLITH_INSTANTIATE(3, 2)
   REGOLITH_INSTANTIATE(3, 3)
 #undef REGOLITH_INSTANTIATE

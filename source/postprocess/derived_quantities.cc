@@ -79,7 +79,7 @@ namespace regolith::postprocess
           }
         for (unsigned int m = 0; m < n_materials; ++m)
           {
-            const auto  s   = physics::material_state(layout, m, w);
+            const auto  s   = physics::material_state(*materials, layout, m, w);
             const auto &eos = *materials->eos[m];
             double      p_m = 0., c_m = 0., T_m = std::nan("");
             if (s.density > 0.)

@@ -129,6 +129,8 @@ namespace regolith::postprocess
     const auto         values =
       n_materials == 0 ?
                 point_states<dim + 2>(mapping, dof_handler, solution, points, cache) :
+              n_materials == 1 ?
+                point_states<dim + 5>(mapping, dof_handler, solution, points, cache) :
               n_materials == 2 ?
                 point_states<dim + 8>(mapping, dof_handler, solution, points, cache) :
                 point_states<dim + 11>(mapping, dof_handler, solution, points, cache);
@@ -167,7 +169,8 @@ namespace regolith::postprocess
             out << physics::mixture_pressure(*materials, layout, w.data());
             for (unsigned int m = 0; m < n_materials; ++m)
               {
-                const auto s = physics::material_state(layout, m, w.data());
+                const auto s =
+                  physics::material_state(*materials, layout, m, w.data());
                 out << ',' << s.volume_fraction << ',' << s.density << ','
                     << (s.density > 0. ?
                           materials->eos[m]->pressure(s.density,

@@ -49,9 +49,10 @@ namespace regolith::problem
       "Number of materials",
       "0",
       Patterns::Integer(0, max_materials),
-      "0: one material (Material/Equation of state, the Euler system); 2 or "
+      "0: one material (Material/Equation of state, the Euler system); 1 to "
       "3: the materials of the subsections Material 1..N in the "
-      "multi-material system (doc/multimaterial.md).");
+      "multi-material system (doc/multimaterial.md; 1 is the Euler system "
+      "through the multi-material path, equal to it to round-off).");
     prm.declare_entry("Minimum volume fraction",
                       "1e-8",
                       Patterns::Double(1e-14, 1e-2),
@@ -67,6 +68,31 @@ namespace regolith::problem
                       "50",
                       Patterns::Integer(1, 1000),
                       "Most relaxation iterations per point and step.");
+    prm.declare_entry("Dual energy threshold",
+                      "1e-3",
+                      Patterns::Double(0., 1.),
+                      "Where the mixture's internal energy rho E - |rho "
+                      "u|^2/(2 rho) is below this fraction of rho E (a fast, "
+                      "cold material), the materials' pressures come from "
+                      "their own energies and the relaxation does not reset "
+                      "them to the mixture's (Bryan et al. 1995); above it a "
+                      "material alone takes the mixture's energy.");
+    prm.declare_entry("Interface sharpening",
+                      "none",
+                      Patterns::Selection("none|THINC"),
+                      "THINC: in every cell between two materials (the only "
+                      "two with a mean volume fraction above 1e-3), replace "
+                      "the polynomial after each stage by the THINC profile "
+                      "of the volume fraction along its gradient, each "
+                      "material at its mean density and energy "
+                      "(doc/multimaterial.md); degree >= 1.");
+    prm.declare_entry("THINC steepness",
+                      "2",
+                      Patterns::Double(0.5, 50.),
+                      "beta of the THINC profile (1 + tanh(beta (n.xi + "
+                      "d)))/2 in the cell's unit coordinates xi: the volume "
+                      "fraction goes from 0.12 to 0.88 over 2/beta of a "
+                      "cell.");
     prm.declare_entry("Sub-cell samples",
                       "8",
                       Patterns::Integer(1, 64),
@@ -129,16 +155,17 @@ namespace regolith::problem
     const std::string section = "Multi-material";
     prm.enter_subsection(section);
     const unsigned int n = prm.get_integer("Number of materials");
-    check_input(n != 1,
-                section + "/Number of materials",
-                "0 (one material) or 2 to " + std::to_string(max_materials));
-    materials = physics::MaterialList();
+    materials            = physics::MaterialList();
     materials.minimum_volume_fraction =
       prm.get_double("Minimum volume fraction");
     materials.relaxation_tolerance = prm.get_double("Relaxation tolerance");
     materials.max_relaxation_iterations =
       prm.get_integer("Relaxation iterations");
-    samples_per_direction = prm.get_integer("Sub-cell samples");
+    samples_per_direction           = prm.get_integer("Sub-cell samples");
+    materials.dual_energy_threshold = prm.get_double("Dual energy threshold");
+    materials.interface_steepness = prm.get("Interface sharpening") == "THINC" ?
+                                      prm.get_double("THINC steepness") :
+                                      0.;
     regions.clear();
     states.clear();
     shapes.clear();

@@ -24,11 +24,18 @@ namespace regolith::dg
       v->resize(n);
     node_states.resize(n * n_components);
     node_p.resize(n * System::n_indicator_quantities);
+    for (auto *v : {&thinc_weights, &thinc_phi})
+      v->resize(n);
+    thinc_states.resize(n * n_components);
+    thinc_values.resize(n * n_components);
+    thinc_dofs.resize(n * n_components);
     if (k == 0)
       return;
 
-    // V_ij = prod_d L_{j_d}(x_i,d): Legendre modes on [0,1] at the nodes
-    // (the support points of FE_DGQ, in its lexicographic order).
+    // V_ij = prod_d L_{j_d}(x_i,d): Legendre modes at the nodes (the
+    // support points of FE_DGQ, in its lexicographic order). deal.II's
+    // Polynomials::Legendre are orthonormal on [0, 1] itself: evaluated at
+    // the unit coordinate, not at 2x - 1.
     const auto &points =
       dof_handler.get_fe().base_element(0).get_unit_support_points();
     std::vector<dealii::Polynomials::Polynomial<double>> legendre;
@@ -49,7 +56,7 @@ namespace regolith::dg
           {
             double value = 1.;
             for (unsigned int d = 0; d < dim; ++d)
-              value *= legendre[jd[d]].value(2. * points[i][d] - 1.);
+              value *= legendre[jd[d]].value(points[i][d]);
             vandermonde(i, j) = value;
           }
       }
@@ -182,6 +189,10 @@ namespace regolith::dg
                          ->active_cell_index()] = alpha;
             }
 
+        if constexpr (System::has_interface_sharpening)
+          if (k > 0 && system.interface_steepness() > 0.)
+            sharpen_interfaces(phi, w_mean, good_mean, n_lanes, dofs);
+
         if (!limiter.positivity && !limiter.density_bounds)
           {
             phi.set_dof_values(solution);
@@ -244,26 +255,43 @@ namespace regolith::dg
             // halvings resolve t to round-off, so that the result does not
             // depend on the path (rank count, SIMD lanes) beyond round-off.
             // The margin keeps the points strictly inside the set.
+            // The set need not be convex: with several materials a trace
+            // that is absent at the mean (not checked there) can become
+            // present, with the mean's negative energy, part of the way
+            // to a point. A factor found for a later point can then take
+            // an earlier point out of the set, so the passes repeat until
+            // no point lowers the factor (the mean itself is inside).
             const auto margin  = system.admissibility_margin(wm);
             double     theta_e = 1.;
-            for (unsigned int i = 0; i < n_p; ++i)
+            bool       lowered = true;
+            for (unsigned int pass = 0; lowered; ++pass)
               {
-                double w[n_components], x[n_components];
-                point(i, w);
-                auto admissible = [&](const double t) {
-                  for (unsigned int c = 0; c < n_components; ++c)
-                    x[c] = wm[c] + t * theta * (w[c] - wm[c]);
-                  return system.is_inside(x, margin);
-                };
-                if (admissible(theta_e))
-                  continue;
-                double lo = 0., hi = theta_e;
-                for (unsigned int it = 0; it < 60; ++it)
+                lowered = false;
+                if (pass == 8)
                   {
-                    const double mid            = 0.5 * (lo + hi);
-                    (admissible(mid) ? lo : hi) = mid;
+                    theta_e = 0.;
+                    break;
                   }
-                theta_e = lo;
+                for (unsigned int i = 0; i < n_p; ++i)
+                  {
+                    double w[n_components], x[n_components];
+                    point(i, w);
+                    auto admissible = [&](const double t) {
+                      for (unsigned int c = 0; c < n_components; ++c)
+                        x[c] = wm[c] + t * theta * (w[c] - wm[c]);
+                      return system.is_inside(x, margin);
+                    };
+                    if (admissible(theta_e))
+                      continue;
+                    double lo = 0., hi = theta_e;
+                    for (unsigned int it = 0; it < 60; ++it)
+                      {
+                        const double mid            = 0.5 * (lo + hi);
+                        (admissible(mid) ? lo : hi) = mid;
+                      }
+                    theta_e = lo;
+                    lowered = true;
+                  }
               }
             theta *= theta_e;
             if (theta < 1.)
@@ -272,6 +300,85 @@ namespace regolith::dg
         phi.set_dof_values(solution);
       }
   }
+
+
+  template <int dim, int k, typename System>
+  void
+  DGOperator<dim, k, System>::sharpen_interfaces(
+    const MassEvaluation &phi,
+    const double (*w_mean)[n_components],
+    const bool        *good_mean,
+    const unsigned int n_lanes,
+    Number            *dofs) const
+  {
+    if constexpr (System::has_interface_sharpening)
+      {
+        const unsigned int             n = dealii::Utilities::pow(k + 1, dim);
+        const double                   beta = system.interface_steepness();
+        std::array<bool, n_simd_lanes> sharpened{};
+        bool                           any = false;
+        for (unsigned int v = 0; v < n_lanes; ++v)
+          {
+            unsigned int a = 0, b = 0;
+            if (!good_mean[v] || !system.interface_pair(w_mean[v], a, b))
+              continue;
+            // The mean gradient of a_a in unit coordinates, from its linear
+            // Legendre modes (the orthonormal L_1 = sqrt(3)(2 xi - 1) has
+            // slope 2 sqrt(3)); a cell across which it changes by less than
+            // 0.01 holds no interface to sharpen.
+            const unsigned int     ia = System::first_volume_fraction + a;
+            dealii::Tensor<1, dim> gradient;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                const unsigned int j = dealii::Utilities::pow(k + 1, d);
+                for (unsigned int i = 0; i < n; ++i)
+                  gradient[d] += 2. * std::sqrt(3.) *
+                                 inverse_vandermonde(j, i) *
+                                 dofs[ia * n + i][v];
+              }
+            const double norm = gradient.norm();
+            if (!(norm >= 1e-2))
+              continue;
+            double volume = 0.;
+            for (unsigned int q = 0; q < n; ++q)
+              volume += phi.JxW(q)[v];
+            for (unsigned int q = 0; q < n; ++q)
+              thinc_weights[q] = phi.JxW(q)[v] / volume;
+            thinc.evaluate(gradient / norm,
+                           system.sharpened_profile_mean(w_mean[v], a, b),
+                           beta,
+                           thinc_weights.data(),
+                           thinc_phi.data());
+            system.sharpened_states(w_mean[v],
+                                    a,
+                                    b,
+                                    n,
+                                    thinc_phi.data(),
+                                    thinc_states.data());
+            for (unsigned int q = 0; q < n; ++q)
+              for (unsigned int c = 0; c < n_components; ++c)
+                thinc_values[c * n + q][v] = thinc_states[q * n_components + c];
+            sharpened[v] = any = true;
+          }
+        if (!any)
+          return;
+        // Gauss-point values to the basis (exact both ways); only the
+        // sharpened lanes are copied, so that the others keep their bits.
+        dealii::MatrixFreeOperators::
+          CellwiseInverseMassMatrix<dim, k, n_components, double, Number>
+            inverse(phi);
+        inverse.transform_from_q_points_to_basis(n_components,
+                                                 thinc_values.data(),
+                                                 thinc_dofs.data());
+        for (unsigned int v = 0; v < n_lanes; ++v)
+          if (sharpened[v])
+            for (unsigned int i = 0; i < n * n_components; ++i)
+              dofs[i][v] = thinc_dofs[i][v];
+      }
+    else
+      (void)phi, (void)w_mean, (void)good_mean, (void)n_lanes, (void)dofs;
+  }
+
 
 
   template <int dim, int k, typename System>

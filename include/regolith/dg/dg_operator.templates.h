@@ -14,6 +14,7 @@
 
 #include <regolith/dg/dg_operator.h>
 #include <regolith/dg/positivity_points.h>
+#include <regolith/dg/thinc_profile.h>
 #include <regolith/physics/characteristic_boundary.h>
 #include <regolith/physics/conserved_state.h>
 #include <regolith/physics/euler_system.h>
@@ -369,6 +370,26 @@ namespace regolith::dg
 
     void
     setup_limiter();
+
+    // Interface sharpening (systems with has_interface_sharpening): the
+    // THINC profile at the Gauss points and scratch.
+    ThincProfile<dim>           thinc{k + 1};
+    mutable std::vector<double> thinc_weights, thinc_phi, thinc_states;
+    mutable dealii::AlignedVector<Number> thinc_values, thinc_dofs;
+
+    /**
+     * Replaces the polynomial of every lane of the batch @p phi (whose
+     * dofs are @p dofs) holding an interface between two materials by the
+     * interpolant of the THINC states at the Gauss points
+     * (MultiMaterialSystem::sharpened_states()), from the lane's mean @p
+     * w_mean: after the shock-capturing blend, before positivity.
+     */
+    void
+    sharpen_interfaces(const MassEvaluation &phi,
+                       const double (*w_mean)[n_components],
+                       const bool  *good_mean,
+                       unsigned int n_lanes,
+                       Number      *dofs) const;
 
     // Local density bounds (LimiterSettings::density_bounds): the mean
     // density of every locally owned and ghost cell, indexed by the global

@@ -54,6 +54,7 @@ namespace regolith::physics
     static constexpr unsigned int n_components = dim + 2;
     static constexpr bool         has_nonconservative_terms = false;
     static constexpr bool         has_relaxation            = false;
+    static constexpr bool         has_interface_sharpening  = false;
     using Thermodynamics = PointThermodynamics;
     using Number         = VectorizedNumber;
     using StateTensor    = dealii::Tensor<1, n_components, Number>;

@@ -23,6 +23,14 @@ namespace regolith::physics
     /// this.
     double       relaxation_tolerance      = 1e-8;
     unsigned int max_relaxation_iterations = 50;
+    /// Dual-energy switch (Bryan et al. 1995): where the mixture's internal
+    /// energy rho E - |rho u|^2/(2 rho) is below this fraction of rho E, it
+    /// is a small difference of large numbers, and the materials keep
+    /// their own energies (Multi-material/Dual energy threshold).
+    double dual_energy_threshold = 1e-3;
+    /// THINC steepness of interface sharpening (Multi-material/Interface
+    /// sharpening, THINC steepness); 0: none.
+    double interface_steepness = 0.;
 
     unsigned int
     size() const
@@ -82,19 +90,50 @@ namespace regolith::physics
     double volume_fraction = 0., density = 0., internal_energy = 0.;
   };
 
+  /**
+   * The state of material @p m in @p w as the solver sees it
+   * (MultiMaterialSystem::closure()): its partial density over its volume
+   * fraction, and its partial energy over its partial density, except
+   * where it is the only material present and the mixture's internal
+   * energy rho e = rho E - |rho u|^2/(2 rho) is at least the dual-energy
+   * threshold times rho E: there its energy is rho e less the traces'
+   * partial energies, so that a pure material's pressure comes from the
+   * conservative total energy (as in the Euler system). A fast, cold
+   * solid (5 km/s steel: e/E ~ 1e-6) keeps its own energy.
+   */
   inline MaterialPointState
-  material_state(const MultiMaterialLayout &layout,
+  material_state(const MaterialList        &materials,
+                 const MultiMaterialLayout &layout,
                  const unsigned int         m,
                  const double              *w)
   {
     MaterialPointState s;
     s.volume_fraction = w[layout.volume_fraction(m)];
     const double mass = w[layout.partial_density(m)];
-    if (mass > 0. && s.volume_fraction > 0.)
+    if (!(mass > 0. && s.volume_fraction > 0.))
+      return s;
+    s.density             = mass / s.volume_fraction;
+    double       energy   = w[layout.partial_energy(m)];
+    const double presence = materials.present_fraction();
+    bool         alone    = s.volume_fraction >= presence;
+    double       others   = 0.;
+    for (unsigned int j = 0; j < layout.n_materials; ++j)
+      if (j != m)
+        {
+          alone = alone && !(w[layout.volume_fraction(j)] >= presence);
+          others += w[layout.partial_energy(j)];
+        }
+    if (alone)
       {
-        s.density         = mass / s.volume_fraction;
-        s.internal_energy = w[layout.partial_energy(m)] / mass;
+        double kinetic = 0.;
+        for (unsigned int d = 0; d < layout.dim; ++d)
+          kinetic += w[1 + d] * w[1 + d];
+        const double total = w[layout.dim + 1],
+                     rho_e = total - 0.5 * kinetic / w[0];
+        if (rho_e > materials.dual_energy_threshold * total)
+          energy = rho_e - others;
       }
+    s.internal_energy = energy / mass;
     return s;
   }
 
@@ -108,7 +147,7 @@ namespace regolith::physics
     double p = 0., a = 0.;
     for (unsigned int m = 0; m < layout.n_materials; ++m)
       {
-        const MaterialPointState s = material_state(layout, m, w);
+        const MaterialPointState s = material_state(materials, layout, m, w);
         if (s.density > 0. && s.volume_fraction >= materials.present_fraction())
           {
             p += s.volume_fraction *

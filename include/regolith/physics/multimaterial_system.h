@@ -14,6 +14,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace regolith::physics
@@ -58,6 +59,7 @@ namespace regolith::physics
       first_volume_fraction + n_materials;
     static constexpr bool has_nonconservative_terms = true;
     static constexpr bool has_relaxation            = true;
+    static constexpr bool has_interface_sharpening  = true;
     using Number                                    = VectorizedNumber;
     using StateTensor = dealii::Tensor<1, n_components, Number>;
     using Velocity    = dealii::Tensor<1, dim, Number>;
@@ -329,9 +331,8 @@ namespace regolith::physics
               !std::isfinite(w[first_partial_energy + m]))
             return false;
           if (a_k >= present_fraction() &&
-              (!(m_k > 0.) || !materials.eos[m]->is_admissible(
-                                m_k / a_k,
-                                w[first_partial_energy + m] / m_k)))
+              (!(m_k > 0.) ||
+               !materials.eos[m]->is_admissible(m_k / a_k, energy_of(m, w))))
             return false;
         }
       return true;
@@ -367,8 +368,7 @@ namespace regolith::physics
           const double m_k = w_mean[first_partial_density + m];
           if (m_k > 0. && a_k >= present_fraction())
             {
-              const double rho_k = m_k / a_k,
-                           e_k   = w_mean[first_partial_energy + m] / m_k;
+              const double rho_k = m_k / a_k, e_k = energy_of(m, w_mean);
               margin.energy[m] =
                 1e-10 *
                 std::abs(e_k -
@@ -400,8 +400,7 @@ namespace regolith::physics
             continue;
           if (!(m_k > 0.))
             return false;
-          const double rho_k = m_k / a_k,
-                       e_k   = w[first_partial_energy + m] / m_k;
+          const double rho_k = m_k / a_k, e_k = energy_of(m, w);
           if (!(e_k > materials.eos[m]->minimum_internal_energy(rho_k) +
                         margin.energy[m]) ||
               !(materials.eos[m]->pressure(rho_k, e_k) >=
@@ -435,6 +434,111 @@ namespace regolith::physics
             t = std::min(t, (w_mean[ir] - lower_r) / (w_mean[ir] - w[ir]));
         }
       return t;
+    }
+
+    /// THINC steepness beta (Multi-material/THINC steepness), 0 without
+    /// sharpening.
+    double
+    interface_steepness() const
+    {
+      return materials.interface_steepness;
+    }
+
+    /**
+     * Interface sharpening (Multi-material/Interface sharpening = THINC):
+     * the two materials of a cell's interface, if exactly two have a mean
+     * volume fraction above 1e-3 (the others are traces or nearly so) and
+     * both a positive mean partial density.
+     */
+    bool
+    interface_pair(const double *w_mean, unsigned int &a, unsigned int &b) const
+    {
+      unsigned int count = 0;
+      for (unsigned int m = 0; m < n_materials; ++m)
+        if (w_mean[first_volume_fraction + m] > 1e-3)
+          (count++ == 0 ? a : b) = m;
+      return count == 2 && w_mean[first_partial_density + a] > 0. &&
+             w_mean[first_partial_density + b] > 0.;
+    }
+
+    /// The mean of the profile phi that sharpened_states() turns into
+    /// material a's mean volume fraction.
+    double
+    sharpened_profile_mean(const double      *w_mean,
+                           const unsigned int a,
+                           const unsigned int b) const
+    {
+      const double floor = present_fraction();
+      const double sum =
+        w_mean[first_volume_fraction + a] + w_mean[first_volume_fraction + b];
+      return (w_mean[first_volume_fraction + a] - floor) / (sum - 2. * floor);
+    }
+
+    /**
+     * The states at @p n points of a cell whose interface between materials
+     * a and b is sharpened, from the cell mean and the profile @p phi
+     * (ThincProfile, with the mean sharpened_profile_mean()): a_a = f +
+     * (S - 2f) phi and a_b = S - a_a, S the sum of their means and f the
+     * presence fraction (both present everywhere); each of the two with the
+     * mean's own density and specific energy (a_k rho_k and a_k rho_k e_k
+     * in proportion to a_k); every other material, the velocity and the
+     * part of the mean total energy that the mean velocity's kinetic energy
+     * and the materials' energies do not hold, uniform. Linear in phi, so
+     * every mean is kept, and a uniform velocity and pressure stay uniform.
+     * @p states holds n_components values per point.
+     */
+    void
+    sharpened_states(const double      *w_mean,
+                     const unsigned int a,
+                     const unsigned int b,
+                     const unsigned int n,
+                     const double      *phi,
+                     double            *states) const
+    {
+      const double floor = present_fraction();
+      const double sum =
+        w_mean[first_volume_fraction + a] + w_mean[first_volume_fraction + b];
+      double u[dim], kinetic = 0., internal = 0.;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          u[d] = w_mean[State::first_momentum + d] / w_mean[State::density];
+          kinetic += 0.5 * w_mean[State::density] * u[d] * u[d];
+        }
+      for (unsigned int m = 0; m < n_materials; ++m)
+        internal += w_mean[first_partial_energy + m];
+      const double rest = w_mean[State::energy] - kinetic - internal;
+      for (unsigned int q = 0; q < n; ++q)
+        {
+          double *w = states + q * n_components;
+          for (unsigned int m = 0; m < n_materials; ++m)
+            {
+              w[first_volume_fraction + m] = w_mean[first_volume_fraction + m];
+              w[first_partial_density + m] = w_mean[first_partial_density + m];
+              w[first_partial_energy + m]  = w_mean[first_partial_energy + m];
+            }
+          const double a_a = floor + (sum - 2. * floor) * phi[q];
+          for (const auto [m, a_m] :
+               {std::pair(a, a_a), std::pair(b, sum - a_a)})
+            {
+              const double ratio = a_m / w_mean[first_volume_fraction + m];
+              w[first_volume_fraction + m] = a_m;
+              w[first_partial_density + m] *= ratio;
+              w[first_partial_energy + m] *= ratio;
+            }
+          double rho = 0., energy = rest;
+          for (unsigned int m = 0; m < n_materials; ++m)
+            {
+              rho += w[first_partial_density + m];
+              energy += w[first_partial_energy + m];
+            }
+          w[State::density] = rho;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              w[State::first_momentum + d] = rho * u[d];
+              energy += 0.5 * rho * u[d] * u[d];
+            }
+          w[State::energy] = energy;
+        }
     }
 
     /// rho p and 1 + a_k of every material.
@@ -482,6 +586,15 @@ namespace regolith::physics
     relax(const unsigned int n, StateTensor *w) const;
 
   private:
+    /// The specific energy of material m in @p w as the closure sees it
+    /// (physics::material_state(): the mixture's where m alone is present).
+    double
+    energy_of(const unsigned int m, const double *w) const
+    {
+      return physics::material_state(materials, {dim, n_materials}, m, w)
+        .internal_energy;
+    }
+
     /// rho_k and e_k of each material at the points (guarded divisions).
     template <typename Values>
     void
@@ -508,6 +621,40 @@ namespace regolith::physics
                 Number(present_fraction()),
                 Number(1.),
                 Number(0.));
+            }
+          // Where one material alone is present and the mixture's internal
+          // energy is reliable, its energy from that less the traces'
+          // (material_state()).
+          Number count = Number();
+          for (unsigned int m = 0; m < n_materials; ++m)
+            count += thermo.present[m][q];
+          const Number rho_e =
+            specific_internal_energy<dim>(w_q) * w_q[State::density];
+          count = dealii::compare_and_apply_mask<
+            dealii::SIMDComparison::greater_than>(
+            rho_e,
+            Number(materials.dual_energy_threshold) * w_q[State::energy],
+            count,
+            Number(0.));
+          for (unsigned int m = 0; m < n_materials; ++m)
+            {
+              Number others = Number();
+              for (unsigned int j = 0; j < n_materials; ++j)
+                if (j != m)
+                  others += w_q[first_partial_energy + j];
+              const Number alone =
+                dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
+                  count,
+                  Number(1.),
+                  thermo.present[m][q],
+                  Number(0.));
+              thermo.e_k[m][q] =
+                dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
+                  alone,
+                  Number(1.),
+                  (rho_e - others) /
+                    std::max(w_q[first_partial_density + m], tiny),
+                  thermo.e_k[m][q]);
             }
         }
     }

@@ -4,8 +4,9 @@ line probes along the axis y = 0 as an x-t diagram (pressure, and the
 helium volume fraction 1/2 contour), the incident shock's speed before it
 reaches the bubble against the Mach 1.22 value 1.22 * sqrt(1.4 p / rho) =
 385.8 m/s, and the speeds of the bubble's upstream (right) and downstream
-(left) interfaces on the axis from linear fits.
-Usage: scripts/plot_shock_bubble.py [results/shock_helium_bubble_2d] [out.png]
+(left) interfaces on the axis from linear fits; and snapshots of the density and the helium fraction 1/2 from the field
+output (doc/figures/shock_helium_bubble_snapshots.png).
+Usage: scripts/plot_shock_bubble.py [results/shock_helium_bubble_2d] [out_xt.png]
 """
 import glob
 import os
@@ -75,3 +76,35 @@ ax.set_title("Shock-helium bubble, axis: pressure and helium fraction 1/2 (white
 fig.tight_layout()
 fig.savefig(figure, dpi=120)
 print("wrote", figure)
+
+# Snapshots of the field output: density (grey, log scale) and the helium
+# fraction 1/2 contour, mirrored about the symmetry wall y = 0.
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from vtu_fields import read_step  # noqa: E402
+from matplotlib.tri import Triangulation  # noqa: E402
+
+steps = sorted(int(os.path.basename(f)[9:13])
+               for f in glob.glob(os.path.join(directory, "solution_*.0.vtu")))
+# Four snapshots from the first step past t = 0 to the last.
+chosen = sorted(set(steps[1 + (len(steps) - 2) * i // 3] for i in range(4)))
+fig, axes = plt.subplots(2, 2, figsize=(10, 4.6))
+for ax, step in zip(np.ravel(axes), chosen):
+    tri, fields, time = read_step(directory, step)
+    for sign in (1, -1):
+        mirrored = Triangulation(tri.x, sign * tri.y, tri.triangles)
+        ax.tripcolor(mirrored, np.log10(fields["density"]), shading="gouraud",
+                     cmap="gray", vmin=np.log10(0.15), vmax=np.log10(2.5))
+        ax.tricontour(mirrored, fields["volume_fraction_helium"], levels=[0.5],
+                      colors="tab:red", linewidths=0.8)
+    ax.set_aspect("equal")
+    ax.set_xlim(0.09, 0.24)
+    ax.set_ylim(-0.0445, 0.0445)
+    ax.set_title("t = %.0f us" % (time * 1e6), fontsize=9)
+    ax.tick_params(labelsize=7)
+fig.suptitle("Shock-helium bubble (Mach 1.22, moving left): log density "
+             "(0.15 black to 2.5 kg/m^3 white), helium fraction 1/2 (red)",
+             fontsize=9)
+fig.tight_layout()
+snapshots = figure.replace("_xt.png", "_snapshots.png")
+fig.savefig(snapshots, dpi=130)
+print("wrote", snapshots)
