@@ -8,6 +8,7 @@
 #include <regolith/physics/multimaterial_system.h>
 
 #include <cmath>
+#include <utility>
 
 namespace regolith::physics
 {
@@ -228,7 +229,9 @@ namespace regolith::physics
     }
 
     // Energy reset: the material energies add up to the mixture's, shared
-    // in proportion to a_k rho_k / (dp_k/de_k).
+    // in proportion to a_k rho_k / (dp_k/de_k) or to a_k rho_k.
+    const bool by_mass =
+      materials.energy_reset == MaterialList::EnergyReset::mass;
     material_states(n, states, t);
     for (unsigned int m = 0; m < n_materials; ++m)
       {
@@ -251,13 +254,14 @@ namespace regolith::physics
             const Number dp_de =
               (p_ghost[q] - t.p_k[m][q]) / (e_ghost[q] - t.e_k[m][q]);
             const Number floor = Number(1e-3) * t.rho_k[m][q] + tiny;
+            const Number mass = std::max(w[q][first_partial_density + m], zero);
             const Number weight =
-              std::max(w[q][first_partial_density + m], zero) /
-              (dealii::compare_and_apply_mask<
-                dealii::SIMDComparison::greater_than>(dp_de,
-                                                      floor,
-                                                      dp_de,
-                                                      floor));
+              by_mass ? mass :
+                        mass / (dealii::compare_and_apply_mask<
+                                 dealii::SIMDComparison::greater_than>(dp_de,
+                                                                       floor,
+                                                                       dp_de,
+                                                                       floor));
             t.y_k[m][q] = select(present(q, m), weight);
           }
         // From here on c_k holds the smallest admissible energy at rho_k.
@@ -375,18 +379,129 @@ namespace regolith::physics
   }
 
 
-#define REGOLITH_INSTANTIATE(dim, n)                                     \
-  template void MultiMaterialSystem<dim, n>::relax(unsigned int,         \
-                                                   StateTensor *) const; \
-  template void MultiMaterialSystem<dim, n>::raise_to_wave_speed_bound(  \
-    unsigned int,                                                        \
-    Thermodynamics &,                                                    \
-    const Number *,                                                      \
-    Number *) const;                                                     \
-  template void MultiMaterialSystem<dim, n>::frozen_sound_speed(         \
-    unsigned int,                                                        \
-    const Thermodynamics &,                                              \
-    Number *) const;
+  template <int dim, int n_materials_>
+  bool
+  MultiMaterialSystem<dim, n_materials_>::interface_pair(const double *w_mean,
+                                                         unsigned int &a,
+                                                         unsigned int &b) const
+  {
+    // A material takes part by its volume or by its mass: steel at a volume
+    // fraction of 1e-5 in a gas of 1e-3 kg/m^3 holds most of the mass.
+    unsigned int count = 0;
+    for (unsigned int m = 0; m < n_materials; ++m)
+      {
+        const double a_k = w_mean[first_volume_fraction + m],
+                     y_k = w_mean[first_partial_density + m] /
+                           w_mean[State::density];
+        if (a_k > 1e-3 || (y_k > 1e-3 && a_k > present_fraction()))
+          (count++ == 0 ? a : b) = m;
+      }
+    return count == 2 && w_mean[first_partial_density + a] > 0. &&
+           w_mean[first_partial_density + b] > 0.;
+  }
+
+
+
+  template <int dim, int n_materials_>
+  double
+  MultiMaterialSystem<dim, n_materials_>::sharpened_profile_mean(
+    const double      *w_mean,
+    const unsigned int a,
+    const unsigned int b) const
+  {
+    const double floor = present_fraction();
+    const double sum =
+      w_mean[first_volume_fraction + a] + w_mean[first_volume_fraction + b];
+    return (w_mean[first_volume_fraction + a] - floor) / (sum - 2. * floor);
+  }
+
+
+
+  template <int dim, int n_materials_>
+  void
+  MultiMaterialSystem<dim, n_materials_>::sharpened_states(const double *w_mean,
+                                                           const unsigned int a,
+                                                           const unsigned int b,
+                                                           const unsigned int n,
+                                                           const double *phi,
+                                                           double *states) const
+  {
+    const double floor = present_fraction();
+    const double sum =
+      w_mean[first_volume_fraction + a] + w_mean[first_volume_fraction + b];
+    double u[dim], kinetic = 0., internal = 0.;
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        u[d] = w_mean[State::first_momentum + d] / w_mean[State::density];
+        kinetic += 0.5 * w_mean[State::density] * u[d] * u[d];
+      }
+    for (unsigned int m = 0; m < n_materials; ++m)
+      internal += w_mean[first_partial_energy + m];
+    // The energy no material holds (kinetic energy dissipated in the cell),
+    // per unit mass: the same heating per kilogram everywhere in the cell.
+    const double rest_per_mass =
+      (w_mean[State::energy] - kinetic - internal) / w_mean[State::density];
+    for (unsigned int q = 0; q < n; ++q)
+      {
+        double *w = states + q * n_components;
+        for (unsigned int m = 0; m < n_materials; ++m)
+          {
+            w[first_volume_fraction + m] = w_mean[first_volume_fraction + m];
+            w[first_partial_density + m] = w_mean[first_partial_density + m];
+            w[first_partial_energy + m]  = w_mean[first_partial_energy + m];
+          }
+        const double a_a = floor + (sum - 2. * floor) * phi[q];
+        for (const auto [m, a_m] : {std::pair(a, a_a), std::pair(b, sum - a_a)})
+          {
+            const double ratio = a_m / w_mean[first_volume_fraction + m];
+            w[first_volume_fraction + m] = a_m;
+            w[first_partial_density + m] *= ratio;
+            w[first_partial_energy + m] *= ratio;
+          }
+        double rho = 0., energy = 0.;
+        for (unsigned int m = 0; m < n_materials; ++m)
+          {
+            rho += w[first_partial_density + m];
+            energy += w[first_partial_energy + m];
+          }
+        energy += rest_per_mass * rho;
+        w[State::density] = rho;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            w[State::first_momentum + d] = rho * u[d];
+            energy += 0.5 * rho * u[d] * u[d];
+          }
+        w[State::energy] = energy;
+      }
+  }
+
+
+#define REGOLITH_INSTANTIATE(dim, n)                                          \
+  template void MultiMaterialSystem<dim, n>::relax(unsigned int,              \
+                                                   StateTensor *) const;      \
+  template void MultiMaterialSystem<dim, n>::raise_to_wave_speed_bound(       \
+    unsigned int,                                                             \
+    Thermodynamics &,                                                         \
+    const Number *,                                                           \
+    Number *) const;                                                          \
+  template void MultiMaterialSystem<dim, n>::frozen_sound_speed(              \
+    unsigned int,                                                             \
+    const Thermodynamics &,                                                   \
+    Number *) const;                                                          \
+  template bool MultiMaterialSystem<dim, n>::interface_pair(const double *,   \
+                                                            unsigned int &,   \
+                                                            unsigned int &)   \
+    const;                                                                    \
+  template double MultiMaterialSystem<dim, n>::sharpened_profile_mean(        \
+    const double *,                                                           \
+    unsigned int,                                                             \
+    unsigned int) const;                                                      \
+  template void MultiMaterialSystem<dim, n>::sharpened_states(const double *, \
+                                                              unsigned int,   \
+                                                              unsigned int,   \
+                                                              unsigned int,   \
+                                                              const double *, \
+                                                              double *) const;
   REGOLITH_INSTANTIATE(1, 1)
   REGOLITH_INSTANTIATE(1, 2)
   REGOLITH_INSTANTIATE(1, 3)

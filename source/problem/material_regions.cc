@@ -77,6 +77,18 @@ namespace regolith::problem
                       "their own energies and the relaxation does not reset "
                       "them to the mixture's (Bryan et al. 1995); above it a "
                       "material alone takes the mixture's energy.");
+    prm.declare_entry(
+      "Energy reset",
+      "isobaric",
+      Patterns::Selection("isobaric|mass"),
+      "How the relaxation shares the part of the mixture's internal energy "
+      "that the material energies do not hold (numerical dissipation): "
+      "isobaric, in proportion to a_k rho_k / (dp_k/de_k), so that every "
+      "pressure moves alike (Saurel, Petitpas & Berry 2009); mass, in "
+      "proportion to a_k rho_k, every material taking the same specific "
+      "energy (for fast, dense materials in a tenuous gas, where the "
+      "kinetic energy a dense material loses in a mixed cell would "
+      "otherwise heat the gas).");
     prm.declare_entry("Interface sharpening",
                       "none",
                       Patterns::Selection("none|THINC"),
@@ -163,6 +175,9 @@ namespace regolith::problem
       prm.get_integer("Relaxation iterations");
     samples_per_direction           = prm.get_integer("Sub-cell samples");
     materials.dual_energy_threshold = prm.get_double("Dual energy threshold");
+    materials.energy_reset          = prm.get("Energy reset") == "mass" ?
+                                        physics::MaterialList::EnergyReset::mass :
+                                        physics::MaterialList::EnergyReset::isobaric;
     materials.interface_steepness = prm.get("Interface sharpening") == "THINC" ?
                                       prm.get_double("THINC steepness") :
                                       0.;
@@ -278,6 +293,19 @@ namespace regolith::problem
             f_present += fraction[m];
           }
       }
+    // One velocity: the mass average of the materials present here, so that
+    // a trace (at its own density, which for steel in a tenuous gas may
+    // exceed the gas's partial density) does not set the gas in motion.
+    Tensor<1, dim> u_present;
+    double         m_present = 0.;
+    for (unsigned int m = 0; m < n; ++m)
+      if (fraction[m] > 0. || !(f_present > 0.))
+        {
+          u_present += fraction[m] * state[m].density * state[m].velocity;
+          m_present += fraction[m] * state[m].density;
+        }
+    if (m_present > 0.)
+      u_present /= m_present;
     Tensor<1, dim> momentum;
     double         rho = 0., rho_e = 0.;
     for (unsigned int m = 0; m < n; ++m)
@@ -298,9 +326,9 @@ namespace regolith::problem
         w[i_energy + m] = a[m] * state[m].density * e;
         rho += w[i_rho + m];
         rho_e += w[i_energy + m];
-        momentum += w[i_rho + m] * state[m].velocity;
       }
-    w[0] = rho;
+    momentum = rho * u_present;
+    w[0]     = rho;
     for (unsigned int d = 0; d < dim; ++d)
       w[1 + d] = momentum[d];
     w[dim + 1] = rho_e + 0.5 * momentum.norm_square() / rho;

@@ -28,6 +28,17 @@ namespace regolith::physics
     /// is a small difference of large numbers, and the materials keep
     /// their own energies (Multi-material/Dual energy threshold).
     double dual_energy_threshold = 1e-3;
+    /// How the energy reset shares the mixture's internal energy that the
+    /// material energies do not hold (Multi-material/Energy reset): in
+    /// proportion to a_k rho_k / (dp_k/de_k), so that every pressure moves
+    /// alike (isobaric), or to the partial densities (mass: every material
+    /// takes the same specific energy).
+    enum class EnergyReset
+    {
+      isobaric,
+      mass
+    };
+    EnergyReset energy_reset = EnergyReset::isobaric;
     /// THINC steepness of interface sharpening (Multi-material/Interface
     /// sharpening, THINC steepness); 0: none.
     double interface_steepness = 0.;

@@ -451,28 +451,16 @@ namespace regolith::physics
      * both a positive mean partial density.
      */
     bool
-    interface_pair(const double *w_mean, unsigned int &a, unsigned int &b) const
-    {
-      unsigned int count = 0;
-      for (unsigned int m = 0; m < n_materials; ++m)
-        if (w_mean[first_volume_fraction + m] > 1e-3)
-          (count++ == 0 ? a : b) = m;
-      return count == 2 && w_mean[first_partial_density + a] > 0. &&
-             w_mean[first_partial_density + b] > 0.;
-    }
+    interface_pair(const double *w_mean,
+                   unsigned int &a,
+                   unsigned int &b) const;
 
     /// The mean of the profile phi that sharpened_states() turns into
     /// material a's mean volume fraction.
     double
     sharpened_profile_mean(const double      *w_mean,
                            const unsigned int a,
-                           const unsigned int b) const
-    {
-      const double floor = present_fraction();
-      const double sum =
-        w_mean[first_volume_fraction + a] + w_mean[first_volume_fraction + b];
-      return (w_mean[first_volume_fraction + a] - floor) / (sum - 2. * floor);
-    }
+                           const unsigned int b) const;
 
     /**
      * The states at @p n points of a cell whose interface between materials
@@ -493,53 +481,7 @@ namespace regolith::physics
                      const unsigned int b,
                      const unsigned int n,
                      const double      *phi,
-                     double            *states) const
-    {
-      const double floor = present_fraction();
-      const double sum =
-        w_mean[first_volume_fraction + a] + w_mean[first_volume_fraction + b];
-      double u[dim], kinetic = 0., internal = 0.;
-      for (unsigned int d = 0; d < dim; ++d)
-        {
-          u[d] = w_mean[State::first_momentum + d] / w_mean[State::density];
-          kinetic += 0.5 * w_mean[State::density] * u[d] * u[d];
-        }
-      for (unsigned int m = 0; m < n_materials; ++m)
-        internal += w_mean[first_partial_energy + m];
-      const double rest = w_mean[State::energy] - kinetic - internal;
-      for (unsigned int q = 0; q < n; ++q)
-        {
-          double *w = states + q * n_components;
-          for (unsigned int m = 0; m < n_materials; ++m)
-            {
-              w[first_volume_fraction + m] = w_mean[first_volume_fraction + m];
-              w[first_partial_density + m] = w_mean[first_partial_density + m];
-              w[first_partial_energy + m]  = w_mean[first_partial_energy + m];
-            }
-          const double a_a = floor + (sum - 2. * floor) * phi[q];
-          for (const auto [m, a_m] :
-               {std::pair(a, a_a), std::pair(b, sum - a_a)})
-            {
-              const double ratio = a_m / w_mean[first_volume_fraction + m];
-              w[first_volume_fraction + m] = a_m;
-              w[first_partial_density + m] *= ratio;
-              w[first_partial_energy + m] *= ratio;
-            }
-          double rho = 0., energy = rest;
-          for (unsigned int m = 0; m < n_materials; ++m)
-            {
-              rho += w[first_partial_density + m];
-              energy += w[first_partial_energy + m];
-            }
-          w[State::density] = rho;
-          for (unsigned int d = 0; d < dim; ++d)
-            {
-              w[State::first_momentum + d] = rho * u[d];
-              energy += 0.5 * rho * u[d] * u[d];
-            }
-          w[State::energy] = energy;
-        }
-    }
+                     double            *states) const;
 
     /// rho p and 1 + a_k of every material.
     static constexpr unsigned int n_indicator_quantities = 1 + n_materials;
