@@ -274,18 +274,20 @@ namespace regolith::physics
         const auto   u = velocity<dim>(w[q]);
         const Number rho_e =
           w[q][State::energy] - Number(0.5) * (u * u) * w[q][State::density];
-        Number sum = Number(), weights = Number();
+        Number sum = Number(), weights = Number(), floor = Number();
         for (unsigned int m = 0; m < n_materials; ++m)
           {
             sum += w[q][first_partial_energy + m];
             weights += t.y_k[m][q];
+            floor += std::max(w[q][first_partial_density + m], zero) *
+                     Number(materials.energy_floor(m));
           }
         // Not where the mixture's internal energy is a small difference of
         // large numbers (dual-energy switch, material_state()).
         Number accept = greater(weights, tiny) *
-                        greater(rho_e,
+                        greater(rho_e - floor,
                                 Number(materials.dual_energy_threshold) *
-                                  w[q][State::energy]);
+                                  (w[q][State::energy] - floor));
         const Number dp = select(accept, (rho_e - sum) / weights);
         // Where the reset would take a present material out of its EOS's
         // admissible set (an oscillating kinetic energy makes the pointwise

@@ -257,6 +257,7 @@ namespace regolith::problem
         prm.leave_subsection();
         prm.leave_subsection();
       }
+    materials.set_energy_floors();
     prm.leave_subsection();
   }
 

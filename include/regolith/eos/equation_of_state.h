@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <type_traits>
 
 namespace regolith::eos
 {
@@ -114,7 +115,8 @@ namespace regolith::eos
                           const double *p,
                           double       *c) const = 0;
 
-    /// Reference density (kg/m^3) used to scale tolerances; 1 for gases.
+    /// Reference density (kg/m^3): a solid's rho0, where its cold energy is
+    /// least (MaterialList::energy_floor()); 1 for gases.
     virtual double
     reference_density() const
     {
@@ -182,6 +184,15 @@ namespace regolith::eos
    * (the last true if c >= |p| / (rho sqrt(2 (e - e_min))) holds for every
    * admissible state, see positivity_wave_speed()).
    */
+  /// Whether a model has a reference density member rho0.
+  template <typename Model, typename = void>
+  struct has_reference_density : std::false_type
+  {};
+  template <typename Model>
+  struct has_reference_density<Model, std::void_t<decltype(Model::rho0)>>
+    : std::true_type
+  {};
+
   template <typename Model>
   class EquationOfStateAdapter : public EquationOfState, public Model
   {
@@ -195,6 +206,16 @@ namespace regolith::eos
     name() const override
     {
       return Model::name();
+    }
+
+    /// rho0 for the models that have one (solids), else 1.
+    double
+    reference_density() const override
+    {
+      if constexpr (has_reference_density<Model>::value)
+        return Model::rho0;
+      else
+        return 1.;
     }
 
     void

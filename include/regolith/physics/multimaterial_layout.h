@@ -42,12 +42,38 @@ namespace regolith::physics
     /// THINC steepness of interface sharpening (Multi-material/Interface
     /// sharpening, THINC steepness); 0: none.
     double interface_steepness = 0.;
+    /// See energy_floor().
+    std::vector<double> energy_floors;
 
     unsigned int
     size() const
     {
       return names.size();
     }
+
+    /// The lowest specific energy material @p m admits: its EOS's e_min at
+    /// its reference density (the cold curve's minimum), or 0 if that is
+    /// positive (a stiffened gas's e_min falls with density). The dual-energy
+    /// switch measures internal energies from there, since the zero of e
+    /// is a convention (Mie-Gruneisen steel at 300 K and 1e5 Pa has e =
+    /// -64 kJ/kg). 0 before set_energy_floors().
+    double
+    energy_floor(const unsigned int m) const
+    {
+      return m < energy_floors.size() ? energy_floors[m] : 0.;
+    }
+
+    /// Fills energy_floor() from the equations of state.
+    void
+    set_energy_floors()
+    {
+      energy_floors.clear();
+      for (const auto &model : eos)
+        energy_floors.push_back(
+          std::min(0.,
+                   model->minimum_internal_energy(model->reference_density())));
+    }
+
 
     /// Volume fraction from which a material takes part in the mixture's
     /// pressure, sound speed, admissibility and relaxation: below it, a
@@ -107,8 +133,9 @@ namespace regolith::physics
    * fraction, and its partial energy over its partial density, except
    * where it is the only material present and the mixture's internal
    * energy rho e = rho E - |rho u|^2/(2 rho) is at least the dual-energy
-   * threshold times rho E: there its energy is rho e less the traces'
-   * partial energies, so that a pure material's pressure comes from the
+   * threshold times rho E (both measured from the materials' energy
+   * floors, MaterialList::energy_floor()): there its energy is rho e less the
+   * traces' partial energies, so that a pure material's pressure comes from the
    * conservative total energy (as in the Euler system). A fast, cold
    * solid (5 km/s steel: e/E ~ 1e-6) keeps its own energy.
    */
@@ -136,12 +163,15 @@ namespace regolith::physics
         }
     if (alone)
       {
-        double kinetic = 0.;
+        double kinetic = 0., floor = 0.;
         for (unsigned int d = 0; d < layout.dim; ++d)
           kinetic += w[1 + d] * w[1 + d];
+        for (unsigned int j = 0; j < layout.n_materials; ++j)
+          floor += std::max(w[layout.partial_density(j)], 0.) *
+                   materials.energy_floor(j);
         const double total = w[layout.dim + 1],
                      rho_e = total - 0.5 * kinetic / w[0];
-        if (rho_e > materials.dual_energy_threshold * total)
+        if (rho_e - floor > materials.dual_energy_threshold * (total - floor))
           energy = rho_e - others;
       }
     s.internal_energy = energy / mass;

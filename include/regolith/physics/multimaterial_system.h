@@ -572,10 +572,15 @@ namespace regolith::physics
             count += thermo.present[m][q];
           const Number rho_e =
             specific_internal_energy<dim>(w_q) * w_q[State::density];
+          Number floor = Number();
+          for (unsigned int m = 0; m < n_materials; ++m)
+            floor += std::max(w_q[first_partial_density + m], Number()) *
+                     Number(materials.energy_floor(m));
           count = dealii::compare_and_apply_mask<
             dealii::SIMDComparison::greater_than>(
-            rho_e,
-            Number(materials.dual_energy_threshold) * w_q[State::energy],
+            rho_e - floor,
+            Number(materials.dual_energy_threshold) *
+              (w_q[State::energy] - floor),
             count,
             Number(0.));
           for (unsigned int m = 0; m < n_materials; ++m)
