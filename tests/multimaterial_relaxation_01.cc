@@ -17,6 +17,9 @@
 //  - isobaric: the energy is shared to move both pressures alike, which
 //    puts most of it into the gas (a_k/Gamma_k: 0.75 against 0.25): its
 //    p/rho^gamma grows more than tenfold.
+// Then a cavitated steel trace in the gas (below): Relaxation =
+// equilibrium closes it to the common pressure in one call (to 1e-8), the
+// linearized steps do not (their pressures still differ by more than 1 %).
 #include <deal.II/base/parameter_handler.h>
 
 #include <regolith/eos/library.h>
@@ -121,6 +124,65 @@ main()
       ok = ok && energy_error < 1e-12 && std::abs(sum_alpha - 1.) < 1e-14 &&
            pressure_error < 1e-8 && w[0][0] == rho && w[1][0] == rho * u &&
            (by_mass ? entropy_ratio < 1.01 : entropy_ratio > 10.);
+    }
+
+  // A cavitated steel trace: steel under a tension cut-off (no tension, as
+  // in the impact prm) expanded to 1500 kg/m^3 at 1e3 Pa, a_steel = 1e-3,
+  // in the gas at 1e5 Pa, at rest. The linearized steps see the sound
+  // speed floor (0.1 c0) and move it little; Relaxation = equilibrium
+  // finds the common pressure (the expanded steel is a Gamma_0 = 2 gas
+  // under its EOS, so it closes to about 2400 kg/m^3, not to rho0).
+  materials.eos[1]       = make_eos("set Model = Mie-Gruneisen\n"
+                                    "subsection Mie-Gruneisen\n"
+                                    "  set Minimum pressure = 0\n"
+                                    "  set Tension cutoff start = 1\n"
+                                    "  set Tension cutoff zero = 1\n"
+                                    "end\n");
+  materials.energy_reset = physics::MaterialList::EnergyReset::isobaric;
+  materials.set_energy_floors();
+  for (const bool exact : {false, true})
+    {
+      materials.exact_relaxation = exact;
+      const System system(materials);
+      system.reserve(1);
+      const double        r0[2] = {1e-3, 1500.}, a0[2] = {1. - 1e-3, 1e-3};
+      const double        p_start[2] = {1e5, 1e3};
+      System::StateTensor w;
+      double              energy = 0.;
+      for (unsigned int m = 0; m < 2; ++m)
+        {
+          const double e = materials.eos[m]->internal_energy(r0[m], p_start[m]);
+          w[System::first_volume_fraction + m] = a0[m];
+          w[System::first_partial_density + m] = a0[m] * r0[m];
+          w[System::first_partial_energy + m]  = a0[m] * r0[m] * e;
+          energy += a0[m] * r0[m] * e;
+        }
+      w[0] = a0[0] * r0[0] + a0[1] * r0[1];
+      w[2] = energy;
+      system.relax(1, &w);
+      double p[2], r[2], sum_energy = 0.;
+      for (unsigned int m = 0; m < 2; ++m)
+        {
+          const double a_k = w[System::first_volume_fraction + m][0];
+          const double m_k = w[System::first_partial_density + m][0];
+          r[m]             = m_k / a_k;
+          p[m] =
+            materials.eos[m]->pressure(r[m],
+                                       w[System::first_partial_energy + m][0] /
+                                         m_k);
+          sum_energy += w[System::first_partial_energy + m][0];
+        }
+      const double gap = std::abs(p[1] - p[0]) / p[0];
+      std::cout << (exact ? "equilibrium" : "linearized")
+                << ": cavitated steel at " << std::setprecision(4) << r[1]
+                << " kg/m^3, |p_steel - p_gas| / p_gas "
+                << (gap < 1e-8 ? "< 1e-8" : "> 1e-8") << ", energy kept: "
+                << (std::abs(sum_energy - energy) <= 1e-12 * std::abs(energy) ?
+                      "yes" :
+                      "no")
+                << '\n';
+      ok = ok && std::abs(sum_energy - energy) <= 1e-12 * std::abs(energy) &&
+           (exact ? gap < 1e-8 && r[1] > 2000. : gap > 1e-2);
     }
   std::cout << (ok ? "OK" : "FAILED") << '\n';
   return ok ? 0 : 1;

@@ -8,6 +8,7 @@
 #include <regolith/physics/multimaterial_system.h>
 
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace regolith::physics
@@ -34,6 +35,159 @@ namespace regolith::physics
         Number(1.),
         value,
         Number(0.));
+    }
+
+    /**
+     * The equilibrium of @p n present materials at one point (masses m,
+     * volume fractions a summing to S, specific energies e): the pressure p
+     * at which every material, moved along e_k + p/rho_k = e_k0 +
+     * p/rho_k0, has p_k(rho_k, e_k) = p, and sum m_k/rho_k = S. Then
+     * sum m_k e_k is unchanged exactly (the work p sum dV_k vanishes).
+     * Regula falsi (Illinois) on p between the lowest and highest pressure
+     * (every material expands at the one, is compressed at the other),
+     * and per material on log rho. Returns false (nothing changed) if a
+     * pressure is not a number.
+     */
+    bool
+    equilibrate_point(const MaterialList &materials,
+                      const unsigned int *index,
+                      const unsigned int  n,
+                      const double       *m,
+                      double             *a,
+                      double             *e,
+                      const double        a_min)
+    {
+      constexpr unsigned int max_n          = 8;
+      constexpr double       minus_infinity = -1e300;
+      double                 rho0[max_n], rho[max_n], sum = 0.;
+      double p_lo = std::numeric_limits<double>::max(), p_hi = -p_lo;
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          rho0[i]        = m[i] / a[i];
+          const double p = materials.eos[index[i]]->pressure(rho0[i], e[i]);
+          if (!std::isfinite(p))
+            return false;
+          p_lo = std::min(p_lo, p);
+          p_hi = std::max(p_hi, p);
+          sum += a[i];
+        }
+      if (!(p_hi > p_lo))
+        return true;
+      // rho_k at pressure p: G(rho) = p_k(rho, e_k0 - p (1/rho - 1/rho_k0))
+      // - p rises with rho; below e_min it counts as -infinity.
+      const auto material_density = [&](const unsigned int i, const double p) {
+        const eos::EquationOfState &eos = *materials.eos[index[i]];
+        const auto                  G   = [&](const double log_r) {
+          const double r   = std::exp(log_r);
+          const double e_r = e[i] - p * (1. / r - 1. / rho0[i]);
+          if (!(e_r > eos.minimum_internal_energy(r)))
+            return minus_infinity;
+          const double g = eos.pressure(r, e_r) - p;
+          return std::isfinite(g) ? g : minus_infinity;
+        };
+        // Bracket by doubling steps in log rho, the density below
+        // m_k / a_min.
+        const double log_max = std::log(m[i] / a_min);
+        double       lo = std::log(rho0[i]), hi = lo, g_lo = G(lo), g_hi = g_lo;
+        if (g_lo == 0.)
+          return rho0[i];
+        double step = 1e-3;
+        for (unsigned int k = 0; k < 80 && (g_lo < 0.) == (g_hi < 0.);
+             ++k, step *= 2.)
+          if (g_hi < 0.)
+            {
+              lo = hi, g_lo = g_hi;
+              hi   = std::min(hi + step, log_max);
+              g_hi = G(hi);
+              if (hi == log_max && g_hi < 0.)
+                return std::exp(hi);
+            }
+          else
+            {
+              hi = lo, g_hi = g_lo;
+              lo -= step;
+              g_lo = G(lo);
+            }
+        if ((g_lo < 0.) == (g_hi < 0.))
+          return std::exp(g_hi < 0. ? hi : lo);
+        int side = 0;
+        for (unsigned int k = 0; k < 200 && hi - lo > 1e-14; ++k)
+          {
+            // Illinois regula falsi; bisection next to -infinity.
+            const double x = g_lo > minus_infinity ?
+                               (lo * g_hi - hi * g_lo) / (g_hi - g_lo) :
+                               0.5 * (lo + hi);
+            const double g = G(x);
+            if (g == 0.)
+              return std::exp(x);
+            if (g < 0.)
+              {
+                lo = x, g_lo = g;
+                if (side == -1)
+                  g_hi *= 0.5;
+                side = -1;
+              }
+            else
+              {
+                hi = x, g_hi = g;
+                if (side == 1 && g_lo > minus_infinity)
+                  g_lo *= 0.5;
+                side = 1;
+              }
+          }
+        return std::exp(0.5 * (lo + hi));
+      };
+      // F(p) = sum m_k / rho_k(p) - S falls with p.
+      const auto F = [&](const double p) {
+        double volume = 0.;
+        for (unsigned int i = 0; i < n; ++i)
+          volume += m[i] / (rho[i] = material_density(i, p));
+        return volume - sum;
+      };
+      double f_lo = F(p_lo), f_hi = F(p_hi), p = p_lo;
+      if (!std::isfinite(f_lo) || !std::isfinite(f_hi))
+        return false;
+      if ((f_lo > 0.) && (f_hi < 0.))
+        {
+          int side = 0;
+          for (unsigned int k = 0; k < 200; ++k)
+            {
+              p              = (p_lo * f_hi - p_hi * f_lo) / (f_hi - f_lo);
+              const double f = F(p);
+              if (std::abs(f) <= 1e-13 * sum ||
+                  p_hi - p_lo <= 1e-14 * (std::abs(p_lo) + std::abs(p_hi)))
+                break;
+              if (f > 0.)
+                {
+                  p_lo = p, f_lo = f;
+                  if (side == -1)
+                    f_hi *= 0.5;
+                  side = -1;
+                }
+              else
+                {
+                  p_hi = p, f_hi = f;
+                  if (side == 1)
+                    f_lo *= 0.5;
+                  side = 1;
+                }
+            }
+        }
+      else
+        p = std::abs(f_lo) < std::abs(f_hi) ? p_lo : p_hi;
+      F(p);
+      // Volume fractions scaled to sum S exactly, then the energies along
+      // the path: sum m_k e_k changes by -p (S - S) = 0 to round-off.
+      double volume = 0.;
+      for (unsigned int i = 0; i < n; ++i)
+        volume += m[i] / rho[i];
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          const double a_new = std::max(m[i] / rho[i] * sum / volume, a_min);
+          e[i] -= p * (a_new - a[i]) / m[i];
+          a[i] = a_new;
+        }
+      return true;
     }
   } // namespace
 
@@ -309,64 +463,98 @@ namespace regolith::physics
     // every present material has a finite pressure and a positive bulk
     // modulus.
     const Number tolerance(materials.relaxation_tolerance);
-    for (unsigned int it = 0; it < materials.max_relaxation_iterations; ++it)
-      {
-        material_states(n, states, t);
-        for (unsigned int m = 0; m < n_materials; ++m)
-          materials.eos[m]->pressure_and_sound_speed(n,
-                                                     t.rho_k[m].data(),
-                                                     t.e_k[m].data(),
-                                                     t.p_k[m].data(),
-                                                     t.c_k[m].data());
-        bool converged = true;
-        for (unsigned int q = 0; q < n; ++q)
+    if (materials.exact_relaxation)
+      for (unsigned int q = 0; q < n; ++q)
+        for (unsigned int v = 0; v < n_simd_lanes; ++v)
           {
-            std::array<Number, n_materials> bulk, da;
-            Number num = Number(), den = Number(), valid(1.);
-            for (unsigned int m = 0; m < n_materials; ++m)
+            unsigned int index[n_materials], count = 0;
+            double       m[n_materials], a[n_materials], e[n_materials];
+            for (unsigned int k = 0; k < n_materials; ++k)
+              if (w[q][first_volume_fraction + k][v] >= present_fraction() &&
+                  w[q][first_partial_density + k][v] > 0.)
+                {
+                  index[count] = k;
+                  m[count]     = w[q][first_partial_density + k][v];
+                  a[count]     = w[q][first_volume_fraction + k][v];
+                  e[count]     = w[q][first_partial_energy + k][v] / m[count];
+                  ++count;
+                }
+            if (count < 2 ||
+                !equilibrate_point(materials,
+                                   index,
+                                   count,
+                                   m,
+                                   a,
+                                   e,
+                                   materials.minimum_volume_fraction))
+              continue;
+            for (unsigned int i = 0; i < count; ++i)
               {
-                const Number is_present = present(q, m);
-                bulk[m] = t.rho_k[m][q] * t.c_k[m][q] * t.c_k[m][q];
-                // A present material with a NaN or non-positive modulus or
-                // pressure leaves the lane alone.
-                const Number usable =
-                  greater(bulk[m], tiny) *
-                  greater(std::abs(t.p_k[m][q]) + one, zero);
-                valid = std::min(valid, std::max(usable, one - is_present));
-                const Number a_k =
-                  select(is_present * usable, w[q][first_volume_fraction + m]);
-                num += select(is_present * usable, a_k * t.p_k[m][q] / bulk[m]);
-                den += select(is_present * usable, a_k / bulk[m]);
-              }
-            valid               = valid * greater(den, tiny);
-            const Number p_star = select(valid, num / den);
-            // The step, damped per lane to keep every a_k >= a_min.
-            Number beta(1.), error = Number();
-            for (unsigned int m = 0; m < n_materials; ++m)
-              {
-                const Number a_k = w[q][first_volume_fraction + m];
-                da[m]            = select(valid * present(q, m),
-                               a_k * (t.p_k[m][q] - p_star) / bulk[m]);
-                error = std::max(error, std::abs(da[m]) / std::max(a_k, a_min));
-                const Number room = Number(0.9) * (a_k - a_min);
-                beta              = dealii::compare_and_apply_mask<
-                  dealii::SIMDComparison::less_than>(
-                  da[m],
-                  zero,
-                  std::min(beta, room / (tiny - da[m])),
-                  beta);
-              }
-            for (unsigned int v = 0; v < n_simd_lanes; ++v)
-              converged = converged && !(error[v] > tolerance[v]);
-            for (unsigned int m = 0; m < n_materials; ++m)
-              {
-                w[q][first_volume_fraction + m] += beta * da[m];
-                w[q][first_partial_energy + m] -= beta * p_star * da[m];
+                w[q][first_volume_fraction + index[i]][v] = a[i];
+                w[q][first_partial_energy + index[i]][v]  = m[i] * e[i];
               }
           }
-        if (converged)
-          break;
-      }
+    else
+      for (unsigned int it = 0; it < materials.max_relaxation_iterations; ++it)
+        {
+          material_states(n, states, t);
+          for (unsigned int m = 0; m < n_materials; ++m)
+            materials.eos[m]->pressure_and_sound_speed(n,
+                                                       t.rho_k[m].data(),
+                                                       t.e_k[m].data(),
+                                                       t.p_k[m].data(),
+                                                       t.c_k[m].data());
+          bool converged = true;
+          for (unsigned int q = 0; q < n; ++q)
+            {
+              std::array<Number, n_materials> bulk, da;
+              Number num = Number(), den = Number(), valid(1.);
+              for (unsigned int m = 0; m < n_materials; ++m)
+                {
+                  const Number is_present = present(q, m);
+                  bulk[m] = t.rho_k[m][q] * t.c_k[m][q] * t.c_k[m][q];
+                  // A present material with a NaN or non-positive modulus or
+                  // pressure leaves the lane alone.
+                  const Number usable =
+                    greater(bulk[m], tiny) *
+                    greater(std::abs(t.p_k[m][q]) + one, zero);
+                  valid = std::min(valid, std::max(usable, one - is_present));
+                  const Number a_k = select(is_present * usable,
+                                            w[q][first_volume_fraction + m]);
+                  num +=
+                    select(is_present * usable, a_k * t.p_k[m][q] / bulk[m]);
+                  den += select(is_present * usable, a_k / bulk[m]);
+                }
+              valid               = valid * greater(den, tiny);
+              const Number p_star = select(valid, num / den);
+              // The step, damped per lane to keep every a_k >= a_min.
+              Number beta(1.), error = Number();
+              for (unsigned int m = 0; m < n_materials; ++m)
+                {
+                  const Number a_k = w[q][first_volume_fraction + m];
+                  da[m]            = select(valid * present(q, m),
+                                 a_k * (t.p_k[m][q] - p_star) / bulk[m]);
+                  error =
+                    std::max(error, std::abs(da[m]) / std::max(a_k, a_min));
+                  const Number room = Number(0.9) * (a_k - a_min);
+                  beta              = dealii::compare_and_apply_mask<
+                    dealii::SIMDComparison::less_than>(
+                    da[m],
+                    zero,
+                    std::min(beta, room / (tiny - da[m])),
+                    beta);
+                }
+              for (unsigned int v = 0; v < n_simd_lanes; ++v)
+                converged = converged && !(error[v] > tolerance[v]);
+              for (unsigned int m = 0; m < n_materials; ++m)
+                {
+                  w[q][first_volume_fraction + m] += beta * da[m];
+                  w[q][first_partial_energy + m] -= beta * p_star * da[m];
+                }
+            }
+          if (converged)
+            break;
+        }
     for (unsigned int q = 0; q < n; ++q)
       for (unsigned int v = 0; v < n_simd_lanes; ++v)
         {
@@ -453,7 +641,8 @@ namespace regolith::physics
             w[first_partial_energy + m]  = w_mean[first_partial_energy + m];
           }
         const double a_a = floor + (sum - 2. * floor) * phi[q];
-        for (const auto [m, a_m] : {std::pair(a, a_a), std::pair(b, sum - a_a)})
+        for (const auto &[m, a_m] :
+             {std::pair(a, a_a), std::pair(b, sum - a_a)})
           {
             const double ratio = a_m / w_mean[first_volume_fraction + m];
             w[first_volume_fraction + m] = a_m;

@@ -89,6 +89,16 @@ namespace regolith::problem
       "energy (for fast, dense materials in a tenuous gas, where the "
       "kinetic energy a dense material loses in a mixed cell would "
       "otherwise heat the gas).");
+    prm.declare_entry(
+      "Relaxation",
+      "linearized",
+      Patterns::Selection("linearized|equilibrium"),
+      "linearized: damped steps towards p* = sum(a_k p_k/K_k)/sum(a_k/K_k) "
+      "(the seed paper's A7), at most 'Relaxation iterations'; equilibrium: "
+      "the common pressure p with sum_k a_k(p) = 1, each material moved "
+      "along e_k + p/rho_k = const (energy exact), by bracketed root "
+      "finding, so that a material far from equilibrium or with a flat "
+      "EOS (steel under a tension cut-off) gets there in one call.");
     prm.declare_entry("Interface sharpening",
                       "none",
                       Patterns::Selection("none|THINC"),
@@ -175,6 +185,7 @@ namespace regolith::problem
       prm.get_integer("Relaxation iterations");
     samples_per_direction           = prm.get_integer("Sub-cell samples");
     materials.dual_energy_threshold = prm.get_double("Dual energy threshold");
+    materials.exact_relaxation      = prm.get("Relaxation") == "equilibrium";
     materials.energy_reset          = prm.get("Energy reset") == "mass" ?
                                         physics::MaterialList::EnergyReset::mass :
                                         physics::MaterialList::EnergyReset::isobaric;

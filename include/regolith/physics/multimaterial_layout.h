@@ -39,6 +39,9 @@ namespace regolith::physics
       mass
     };
     EnergyReset energy_reset = EnergyReset::isobaric;
+    /// Pressure relaxation (Multi-material/Relaxation): damped linearized
+    /// steps (false), or a bracketed solve of the equilibrium (true).
+    bool exact_relaxation = false;
     /// THINC steepness of interface sharpening (Multi-material/Interface
     /// sharpening, THINC steepness); 0: none.
     double interface_steepness = 0.;
