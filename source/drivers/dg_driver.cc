@@ -690,6 +690,7 @@ namespace regolith::drivers
     const dg::SolutionIntegrals<dim> final_integrals =
       op->compute_integrals(solution);
     result.n_steps            = step;
+    result.n_repaired_means   = op->take_repaired_means();
     result.final_time         = time;
     result.time_stepping_time = stepping_timer.wall_time();
     result.n_cells            = tria->n_global_active_cells();
@@ -723,6 +724,11 @@ namespace regolith::drivers
                   " step(s) were repeated with half the step size after an "
                   "inadmissible state (Time stepping/Step retries); a "
                   "smaller Courant number avoids that work.");
+    if (result.n_repaired_means > 0)
+      log.message(std::to_string(result.n_repaired_means) +
+                  " cell mean(s) held a trace material outside its EOS's "
+                  "admissible set and were repaired (doc/multimaterial.md, "
+                  "trace materials).");
     if (!run_settings.quiet)
       log.message("Results in " + directory + "/");
     if (run_settings.wants("statistics"))

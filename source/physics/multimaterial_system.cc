@@ -7,6 +7,8 @@
 // and number of materials.
 #include <regolith/physics/multimaterial_system.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -193,6 +195,210 @@ namespace regolith::physics
 
 
   template <int dim, int n_materials_>
+  bool
+  MultiMaterialSystem<dim, n_materials_>::is_admissible(const double *w) const
+  {
+    if (!(w[0] > 0.) || !std::isfinite(internal_energy(w)))
+      return false;
+    for (unsigned int m = 0; m < n_materials; ++m)
+      {
+        const double a_k = w[first_volume_fraction + m];
+        const double m_k = w[first_partial_density + m];
+        if (!std::isfinite(a_k) || !std::isfinite(m_k) ||
+            !std::isfinite(w[first_partial_energy + m]))
+          return false;
+        if (a_k >= present_fraction() &&
+            (!(m_k > 0.) ||
+             !materials.eos[m]->is_admissible(m_k / a_k, energy_of(m, w))))
+          return false;
+      }
+    return true;
+  }
+
+
+
+  template <int dim, int n_materials_>
+  bool
+  MultiMaterialSystem<dim, n_materials_>::repair_mean(double *w_mean) const
+  {
+    if (!(w_mean[0] > 0.) || !std::isfinite(internal_energy(w_mean)))
+      return false;
+    const double a_present  = present_fraction(),
+                 a_resolved = materials.resolved_fraction();
+    double w[n_components];
+    std::copy(w_mean, w_mean + n_components, w);
+    std::array<bool, n_materials> broken{}, donor{};
+    bool                          any     = false;
+    unsigned int                  largest = 0;
+    double                        p_sum = 0., a_sum = 0., donor_mass = 0.;
+    for (unsigned int m = 0; m < n_materials; ++m)
+      {
+        const double a_k = w[first_volume_fraction + m],
+                     m_k = w[first_partial_density + m];
+        if (!std::isfinite(a_k) || !std::isfinite(m_k) ||
+            !std::isfinite(w[first_partial_energy + m]))
+          return false;
+        if (a_k > w[first_volume_fraction + largest])
+          largest = m;
+        if (!(a_k >= a_present))
+          continue;
+        const double e_k = energy_of(m, w);
+        if (m_k > 0. && materials.eos[m]->is_admissible(m_k / a_k, e_k))
+          {
+            if (a_k >= a_resolved)
+              {
+                p_sum += a_k * materials.eos[m]->pressure(m_k / a_k, e_k);
+                a_sum += a_k;
+                donor[m] = true;
+                donor_mass += m_k;
+              }
+          }
+        else if (a_k >= a_resolved)
+          return false;
+        else
+          broken[m] = any = true;
+      }
+    if (!any || !(a_sum > 0.) || !(donor_mass > 0.) || !donor[largest])
+      return false;
+    const double p_ref  = p_sum / a_sum;
+    double       gained = 0.;
+    for (unsigned int m = 0; m < n_materials; ++m)
+      if (broken[m])
+        {
+          double      &a_k    = w[first_volume_fraction + m];
+          const double m_k    = w[first_partial_density + m];
+          double      &energy = w[first_partial_energy + m];
+          if (!(m_k > 0.))
+            {
+              // No density: absent from here on, holding no energy.
+              w[first_volume_fraction + largest] +=
+                a_k - materials.minimum_volume_fraction;
+              a_k = materials.minimum_volume_fraction;
+              gained -= energy;
+              energy = 0.;
+              continue;
+            }
+          // At a density within the trace range, its volume moved to or
+          // from the largest material. A condensed material that cannot be
+          // at p_ref there (below its cold curve: steel 1.5 % compressed
+          // holds 0.8 GPa at e_min) goes to rho0.
+          const eos::EquationOfState &eos = *materials.eos[m];
+          double                      lo, hi;
+          materials.trace_density_range(m, lo, hi);
+          const double most  = m_k / materials.minimum_volume_fraction;
+          double       rho_k = std::min({std::max(m_k / a_k, lo), hi, most});
+          double       e_k   = eos.internal_energy(rho_k, p_ref);
+          if (!(e_k > eos.minimum_internal_energy(rho_k)) && eos.is_condensed())
+            {
+              rho_k = std::min(eos.reference_density(), most);
+              e_k   = eos.internal_energy(rho_k, p_ref);
+            }
+          const double e_min = eos.minimum_internal_energy(rho_k);
+          if (!std::isfinite(e_k) || !(e_k > e_min))
+            e_k = e_min + 1e-6 * (std::abs(e_min) + 1.);
+          if (!eos.is_admissible(rho_k, e_k))
+            return false;
+          w[first_volume_fraction + largest] -= m_k / rho_k - a_k;
+          a_k = m_k / rho_k;
+          gained += m_k * e_k - energy;
+          energy = m_k * e_k;
+        }
+    // The largest material does the work p_ref dV of the volume it gave or
+    // took; the donors pay for that and for the traces' energies, so that
+    // the materials' energies add up as before.
+    const double work = p_ref * (w_mean[first_volume_fraction + largest] -
+                                 w[first_volume_fraction + largest]);
+    w[first_partial_energy + largest] += work;
+    gained += work;
+    if (!(w[first_volume_fraction + largest] >= a_resolved))
+      return false;
+    for (unsigned int m = 0; m < n_materials; ++m)
+      if (donor[m])
+        w[first_partial_energy + m] -=
+          gained * w[first_partial_density + m] / donor_mass;
+    if (!is_admissible(w))
+      return false;
+    std::copy(w, w + n_components, w_mean);
+    return true;
+  }
+
+
+
+  template <int dim, int n_materials_>
+  typename MultiMaterialSystem<dim, n_materials_>::Margin
+  MultiMaterialSystem<dim, n_materials_>::admissibility_margin(
+    const double *w_mean) const
+  {
+    Margin margin;
+    for (unsigned int m = 0; m < n_materials; ++m)
+      {
+        const double a_k = w_mean[first_volume_fraction + m];
+        const double m_k = w_mean[first_partial_density + m];
+        if (m_k > 0. && a_k >= present_fraction())
+          {
+            const double rho_k = m_k / a_k, e_k = energy_of(m, w_mean);
+            margin.energy[m] =
+              1e-10 *
+              std::abs(e_k - materials.eos[m]->minimum_internal_energy(rho_k));
+            margin.pressure_floor =
+              std::min(margin.pressure_floor,
+                       materials.eos[m]->pressure(rho_k, e_k));
+          }
+      }
+    return margin;
+  }
+
+
+
+  template <int dim, int n_materials_>
+  bool
+  MultiMaterialSystem<dim, n_materials_>::is_inside(const double *w,
+                                                    const Margin &margin) const
+  {
+    for (unsigned int m = 0; m < n_materials; ++m)
+      {
+        const double a_k = w[first_volume_fraction + m];
+        const double m_k = w[first_partial_density + m];
+        if (!(a_k >= present_fraction()))
+          continue;
+        if (!(m_k > 0.))
+          return false;
+        const double rho_k = m_k / a_k, e_k = energy_of(m, w);
+        if (!(e_k > materials.eos[m]->minimum_internal_energy(rho_k) +
+                      margin.energy[m]) ||
+            !(materials.eos[m]->pressure(rho_k, e_k) >= margin.pressure_floor))
+          return false;
+      }
+    return true;
+  }
+
+
+
+  template <int dim, int n_materials_>
+  double
+  MultiMaterialSystem<dim, n_materials_>::linear_bounds_factor(
+    const double *w_mean,
+    const double *w) const
+  {
+    const double a_min = materials.minimum_volume_fraction;
+    double       t     = 1.;
+    for (unsigned int m = 0; m < n_materials; ++m)
+      {
+        const unsigned int ia = first_volume_fraction + m,
+                           ir = first_partial_density + m;
+        const double lower_a  = a_min;
+        if (w[ia] < lower_a && w_mean[ia] > lower_a)
+          t = std::min(t, (w_mean[ia] - lower_a) / (w_mean[ia] - w[ia]));
+        const double lower_r =
+          w_mean[ia] > 0. ? a_min * w_mean[ir] / w_mean[ia] : 0.;
+        if (w[ir] < lower_r && w_mean[ir] > lower_r)
+          t = std::min(t, (w_mean[ir] - lower_r) / (w_mean[ir] - w[ir]));
+      }
+    return t;
+  }
+
+
+  template <int dim, int n_materials_>
   void
   MultiMaterialSystem<dim, n_materials_>::raise_to_wave_speed_bound(
     const unsigned int n,
@@ -200,12 +406,39 @@ namespace regolith::physics
     const Number *,
     Number *c) const
   {
+    // Resolved materials only: the energy of an unresolved one is pinned
+    // to the pressure of the others by relax() and repair_mean(), not kept
+    // by the wave speed; its point values are ratios of polynomials far
+    // from its mean (steel at 77 GPa at a point of a gas cell, where the
+    // raised speed 1.5e7 m/s collapsed the time step of the 2D impact).
+    static thread_local dealii::AlignedVector<Number> unraised;
+    if (unraised.size() < n)
+      unraised.resize(n);
+    const Number a_resolved(materials.resolved_fraction());
     for (unsigned int m = 0; m < n_materials; ++m)
-      materials.eos[m]->positivity_wave_speed(n,
-                                              thermo.rho_k[m].data(),
-                                              thermo.e_k[m].data(),
-                                              thermo.p_k[m].data(),
-                                              thermo.c_k[m].data());
+      {
+        for (unsigned int q = 0; q < n; ++q)
+          unraised[q] = thermo.c_k[m][q];
+        materials.eos[m]->positivity_wave_speed(n,
+                                                thermo.rho_k[m].data(),
+                                                thermo.e_k[m].data(),
+                                                thermo.p_k[m].data(),
+                                                thermo.c_k[m].data());
+        for (unsigned int q = 0; q < n; ++q)
+          {
+            // a_k = Y_k rho / rho_k.
+            const Number a_k =
+              thermo.y_k[m][q] * thermo.rho[q] / thermo.rho_k[m][q];
+            thermo.c_k[m][q] =
+              dealii::compare_and_apply_mask<dealii::SIMDComparison::less_than>(
+                a_k,
+                a_resolved,
+                unraised[q],
+                std::min(thermo.c_k[m][q],
+                         Number(materials.wave_speed_raise_limit) *
+                           unraised[q]));
+          }
+      }
     frozen_sound_speed(n, thermo, c);
   }
 
@@ -299,7 +532,7 @@ namespace regolith::physics
     // material that becomes present holds a negative energy. The energy
     // reset below then makes the sum match the mixture energy again.
     {
-      const Number a_resolved(100. * present_fraction());
+      const Number a_resolved(materials.resolved_fraction());
       material_states(n, states, t);
       for (unsigned int m = 0; m < n_materials; ++m)
         materials.eos[m]->pressure(n,
@@ -319,7 +552,19 @@ namespace regolith::physics
             }
           // p_ref in t.p; 0 where no material is resolved (never used).
           t.p[q] = select(greater(a, tiny), sum / a);
+          t.e[q] = Number();
         }
+      std::array<double, n_materials> rho_lo, rho_hi, rho_fill;
+      std::array<bool, n_materials>   condensed;
+      for (unsigned int m = 0; m < n_materials; ++m)
+        {
+          materials.trace_density_range(m, rho_lo[m], rho_hi[m]);
+          condensed[m] = materials.eos[m]->is_condensed();
+          rho_fill[m]  = materials.eos[m]->reference_density();
+        }
+      static thread_local dealii::AlignedVector<Number> moved_k;
+      if (moved_k.size() < n)
+        moved_k.resize(n);
       for (unsigned int m = 0; m < n_materials; ++m)
         {
           // The density m_k / a_k where both have the same sign (a
@@ -331,13 +576,39 @@ namespace regolith::physics
                            m_k = w[q][first_partial_density + m];
               const Number defined =
                 greater(a_k * m_k, zero) * greater(std::abs(a_k), tiny);
-              t.y_k[m][q] = defined;
+              // A positive mass on a volume fraction at or below zero (the
+              // polynomial of a small a_k before the limiter) is given a
+              // volume: at rho0 if condensed, at a_min if a gas.
+              const Number massive = (one - defined) * greater(m_k, tiny);
+              t.y_k[m][q]          = defined + massive;
               t.rho_k[m][q] =
                 dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
                   defined,
                   one,
                   m_k / a_k,
-                  one);
+                  dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
+                    massive,
+                    one,
+                    condensed[m] ? std::min(Number(rho_fill[m]), m_k / a_min) :
+                                   m_k / a_min,
+                    one));
+              moved_k[q] = massive + (one - greater(a_present, a_k)) * defined;
+              // A present but unresolved material sits at a density within
+              // the trace range of its EOS (trace_density_range()).
+              const Number present_unresolved =
+                (one - greater(a_present, a_k)) *
+                (one - greater(a_k, a_resolved)) * t.y_k[m][q];
+              // (Not so dense that a_k = m_k / rho_k falls below a_min.)
+              const Number clamped =
+                std::min(std::min(std::max(t.rho_k[m][q], Number(rho_lo[m])),
+                                  Number(rho_hi[m])),
+                         m_k / a_min);
+              t.rho_k[m][q] =
+                dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
+                  present_unresolved,
+                  one,
+                  clamped,
+                  t.rho_k[m][q]);
             }
           materials.eos[m]->internal_energy(n,
                                             t.rho_k[m].data(),
@@ -372,12 +643,44 @@ namespace regolith::physics
                   one,
                   w[q][first_partial_density + m] * e_ghost[q],
                   energy);
+              // Its volume at that density; the change is given to or
+              // taken from the resolved materials below.
+              const Number moved = pinned * moved_k[q];
+              const Number a_new =
+                w[q][first_partial_density + m] / t.rho_k[m][q];
+              t.e[q] += select(moved, a_new - a_k);
+              w[q][first_volume_fraction + m] =
+                dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
+                  moved,
+                  one,
+                  a_new,
+                  a_k);
               energy =
                 dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
                   unresolved * (one - t.y_k[m][q]),
                   one,
                   zero,
                   energy);
+            }
+        }
+      // The resolved materials give the volume the pinned ones took, in
+      // proportion to their volume fractions, doing the work p_ref dV.
+      for (unsigned int q = 0; q < n; ++q)
+        {
+          Number a_res = Number();
+          for (unsigned int m = 0; m < n_materials; ++m)
+            a_res +=
+              select(greater(w[q][first_volume_fraction + m], a_resolved),
+                     w[q][first_volume_fraction + m]);
+          const Number share = select(greater(a_res, tiny), t.e[q] / a_res);
+          for (unsigned int m = 0; m < n_materials; ++m)
+            {
+              const Number resolved =
+                greater(w[q][first_volume_fraction + m], a_resolved);
+              const Number da =
+                select(resolved, share * w[q][first_volume_fraction + m]);
+              w[q][first_volume_fraction + m] -= da;
+              w[q][first_partial_energy + m] += t.p[q] * da;
             }
         }
     }
@@ -667,31 +970,41 @@ namespace regolith::physics
   }
 
 
-#define REGOLITH_INSTANTIATE(dim, n)                                          \
-  template void MultiMaterialSystem<dim, n>::relax(unsigned int,              \
-                                                   StateTensor *) const;      \
-  template void MultiMaterialSystem<dim, n>::raise_to_wave_speed_bound(       \
-    unsigned int,                                                             \
-    Thermodynamics &,                                                         \
-    const Number *,                                                           \
-    Number *) const;                                                          \
-  template void MultiMaterialSystem<dim, n>::frozen_sound_speed(              \
-    unsigned int,                                                             \
-    const Thermodynamics &,                                                   \
-    Number *) const;                                                          \
-  template bool MultiMaterialSystem<dim, n>::interface_pair(const double *,   \
-                                                            unsigned int &,   \
-                                                            unsigned int &)   \
-    const;                                                                    \
-  template double MultiMaterialSystem<dim, n>::sharpened_profile_mean(        \
-    const double *,                                                           \
-    unsigned int,                                                             \
-    unsigned int) const;                                                      \
-  template void MultiMaterialSystem<dim, n>::sharpened_states(const double *, \
-                                                              unsigned int,   \
-                                                              unsigned int,   \
-                                                              unsigned int,   \
-                                                              const double *, \
+#define REGOLITH_INSTANTIATE(dim, n)                                            \
+  template bool MultiMaterialSystem<dim, n>::is_admissible(const double *)      \
+    const;                                                                      \
+  template typename MultiMaterialSystem<dim, n>::Margin                         \
+  MultiMaterialSystem<dim, n>::admissibility_margin(const double *) const;      \
+  template bool   MultiMaterialSystem<dim, n>::is_inside(const double *,        \
+                                                       const Margin &) const; \
+  template double MultiMaterialSystem<dim, n>::linear_bounds_factor(            \
+    const double *,                                                             \
+    const double *) const;                                                      \
+  template bool MultiMaterialSystem<dim, n>::repair_mean(double *) const;       \
+  template void MultiMaterialSystem<dim, n>::relax(unsigned int,                \
+                                                   StateTensor *) const;        \
+  template void MultiMaterialSystem<dim, n>::raise_to_wave_speed_bound(         \
+    unsigned int,                                                               \
+    Thermodynamics &,                                                           \
+    const Number *,                                                             \
+    Number *) const;                                                            \
+  template void MultiMaterialSystem<dim, n>::frozen_sound_speed(                \
+    unsigned int,                                                               \
+    const Thermodynamics &,                                                     \
+    Number *) const;                                                            \
+  template bool MultiMaterialSystem<dim, n>::interface_pair(const double *,     \
+                                                            unsigned int &,     \
+                                                            unsigned int &)     \
+    const;                                                                      \
+  template double MultiMaterialSystem<dim, n>::sharpened_profile_mean(          \
+    const double *,                                                             \
+    unsigned int,                                                               \
+    unsigned int) const;                                                        \
+  template void MultiMaterialSystem<dim, n>::sharpened_states(const double *,   \
+                                                              unsigned int,     \
+                                                              unsigned int,     \
+                                                              unsigned int,     \
+                                                              const double *,   \
                                                               double *) const;
   REGOLITH_INSTANTIATE(1, 1)
   REGOLITH_INSTANTIATE(1, 2)

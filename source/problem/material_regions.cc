@@ -115,6 +115,26 @@ namespace regolith::problem
                       "d)))/2 in the cell's unit coordinates xi: the volume "
                       "fraction goes from 0.12 to 0.88 over 2/beta of a "
                       "cell.");
+    prm.declare_entry(
+      "Trace density ratio",
+      "2",
+      Patterns::Double(1.01, 1e6),
+      "An unresolved solid (volume fraction between 100 and 10^4 times the "
+      "minimum volume fraction) is held at a density within [rho0/r, r "
+      "rho0] of its EOS's rho0 (its volume changed to match, the resolved "
+      "materials giving or taking it) before it takes the pressure of the "
+      "resolved materials: its own density is a ratio of round-off-sized "
+      "numbers, and pinned at a far expanded one it becomes a hot vapour "
+      "that grows in volume.");
+    prm.declare_entry(
+      "Wave speed raise limit",
+      "4",
+      Patterns::Double(1., 1e300),
+      "Each resolved material's sound speed is raised to its EOS's "
+      "positivity wave speed |p| / (rho sqrt(2 (e - e_min))) by at most this "
+      "factor (the bound diverges on a solid's cold curve, where a point "
+      "of a mixed cell can sit; the limiter keeps the states admissible "
+      "beyond it). Unresolved materials are not raised.");
     prm.declare_entry("Sub-cell samples",
                       "8",
                       Patterns::Integer(1, 64),
@@ -183,12 +203,14 @@ namespace regolith::problem
     materials.relaxation_tolerance = prm.get_double("Relaxation tolerance");
     materials.max_relaxation_iterations =
       prm.get_integer("Relaxation iterations");
-    samples_per_direction           = prm.get_integer("Sub-cell samples");
-    materials.dual_energy_threshold = prm.get_double("Dual energy threshold");
-    materials.exact_relaxation      = prm.get("Relaxation") == "equilibrium";
-    materials.energy_reset          = prm.get("Energy reset") == "mass" ?
-                                        physics::MaterialList::EnergyReset::mass :
-                                        physics::MaterialList::EnergyReset::isobaric;
+    samples_per_direction            = prm.get_integer("Sub-cell samples");
+    materials.dual_energy_threshold  = prm.get_double("Dual energy threshold");
+    materials.trace_density_ratio    = prm.get_double("Trace density ratio");
+    materials.wave_speed_raise_limit = prm.get_double("Wave speed raise limit");
+    materials.exact_relaxation       = prm.get("Relaxation") == "equilibrium";
+    materials.energy_reset           = prm.get("Energy reset") == "mass" ?
+                                         physics::MaterialList::EnergyReset::mass :
+                                         physics::MaterialList::EnergyReset::isobaric;
     materials.interface_steepness = prm.get("Interface sharpening") == "THINC" ?
                                       prm.get_double("THINC steepness") :
                                       0.;

@@ -8,6 +8,7 @@
 
 #include <regolith/dg/dg_operator.templates.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -104,9 +105,9 @@ namespace regolith::dg
           matrix_free.n_active_entries_per_cell_batch(cell);
 
         // Per lane: the cell mean, and whether it is admissible at all
-        // (an inadmissible mean is left to the unphysical-state guard).
-        // Lanes at and above n_lanes of a partially filled batch hold no
-        // cell and are not touched.
+        // (an inadmissible mean that the system cannot repair is left to
+        // the unphysical-state guard). Lanes at and above n_lanes of a
+        // partially filled batch hold no cell and are not touched.
         double w_mean[n_simd_lanes][n_components];
         bool   good_mean[n_simd_lanes];
         bool   any_good = false;
@@ -115,7 +116,31 @@ namespace regolith::dg
             for (unsigned int c = 0; c < n_components; ++c)
               w_mean[v][c] = mean[c][v];
             good_mean[v] = system.is_admissible(w_mean[v]);
-            any_good     = any_good || good_mean[v];
+            if constexpr (System::has_trace_materials)
+              if (!good_mean[v])
+                {
+                  // The mean of admissible points need not be admissible
+                  // (a trace present at the mean only): repaired there, and
+                  // the polynomial shifted by the change (a nodal basis
+                  // sums to one), so the conserved means stay.
+                  double repaired[n_components];
+                  std::copy(w_mean[v], w_mean[v] + n_components, repaired);
+                  if (system.repair_mean(repaired) &&
+                      system.is_admissible(repaired))
+                    {
+                      for (unsigned int c = 0; c < n_components; ++c)
+                        {
+                          const double shift = repaired[c] - w_mean[v][c];
+                          if (shift != 0.)
+                            for (unsigned int i = 0; i < n; ++i)
+                              dofs[c * n + i][v] += shift;
+                          w_mean[v][c] = repaired[c];
+                        }
+                      good_mean[v] = true;
+                      ++repaired_means;
+                    }
+                }
+            any_good = any_good || good_mean[v];
           }
         if (!any_good)
           continue;
@@ -457,5 +482,18 @@ namespace regolith::dg
             mass[v] / volume[v];
       }
     cell_density_means.update_ghost_values();
+  }
+
+
+
+  template <int dim, int k, typename System>
+  unsigned long
+  DGOperator<dim, k, System>::take_repaired_means() const
+  {
+    const unsigned long total = dealii::Utilities::MPI::sum(
+      repaired_means,
+      matrix_free.get_dof_handler().get_communicator());
+    repaired_means = 0;
+    return total;
   }
 } // namespace regolith::dg

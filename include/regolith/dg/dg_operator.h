@@ -194,6 +194,12 @@ namespace regolith::dg
     virtual const dealii::Vector<float> &
     blending_factors() const = 0;
 
+    /// Cell means whose trace materials limit() repaired since the last
+    /// call (summed over the ranks), then reset to zero; 0 for systems
+    /// without traces.
+    virtual unsigned long
+    take_repaired_means() const = 0;
+
     virtual const MatrixFreeType &
     get_matrix_free() const = 0;
 

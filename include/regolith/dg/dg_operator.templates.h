@@ -191,6 +191,9 @@ namespace regolith::dg
       return blending;
     }
 
+    unsigned long
+    take_repaired_means() const override;
+
     const MatrixFreeType &
     get_matrix_free() const override
     {
@@ -367,6 +370,8 @@ namespace regolith::dg
     mutable std::vector<double> node_states, node_rho, node_e, node_p, node_c,
       modes;
     mutable dealii::Vector<float> blending;
+    /// Means repaired by limit() (System::repair_mean()) on this rank.
+    mutable unsigned long repaired_means = 0;
 
     void
     setup_limiter();

@@ -15,9 +15,12 @@ namespace regolith::drivers
     unsigned int       n_steps = 0, n_rk_stages = 0;
     /// Steps repeated with half the step size (Time stepping/Step retries).
     unsigned int n_step_retries = 0;
-    double       final_time = 0., wall_time = 0., time_stepping_time = 0.;
-    double       throughput  = 0.;
-    double       mass_change = 0., momentum_change = 0., energy_change = 0.;
+    /// Cell means whose trace materials the limiter repaired
+    /// (MultiMaterialSystem::repair_mean()), retried attempts included.
+    unsigned long n_repaired_means = 0;
+    double        final_time = 0., wall_time = 0., time_stepping_time = 0.;
+    double        throughput  = 0.;
+    double        mass_change = 0., momentum_change = 0., energy_change = 0.;
     /// Extrema of the final state over the quadrature points.
     double min_density = 0., max_density = 0., min_pressure = 0.,
            max_pressure = 0.;

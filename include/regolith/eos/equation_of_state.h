@@ -123,6 +123,14 @@ namespace regolith::eos
       return 1.;
     }
 
+    /// Whether the material is condensed (a solid with a reference density
+    /// rho0, reference_density()) rather than a gas.
+    virtual bool
+    is_condensed() const
+    {
+      return false;
+    }
+
     /// Convenience scalar calls.
     double
     pressure(const double rho, const double e) const
@@ -216,6 +224,12 @@ namespace regolith::eos
         return Model::rho0;
       else
         return 1.;
+    }
+
+    bool
+    is_condensed() const override
+    {
+      return has_reference_density<Model>::value;
     }
 
     void

@@ -47,6 +47,14 @@ namespace regolith::physics
     double interface_steepness = 0.;
     /// See energy_floor().
     std::vector<double> energy_floors;
+    /// An unresolved condensed material (present, below resolved_fraction())
+    /// is kept at a density within [rho0 / r, r rho0] of its EOS's rho0
+    /// (Multi-material/Trace density ratio r).
+    double trace_density_ratio = 2.;
+    /// Each resolved material's sound speed is raised to its EOS's
+    /// positivity wave speed by at most this factor (Multi-material/Wave
+    /// speed raise limit).
+    double wave_speed_raise_limit = 4.;
 
     unsigned int
     size() const
@@ -86,6 +94,27 @@ namespace regolith::physics
     present_fraction() const
     {
       return 100. * minimum_volume_fraction;
+    }
+
+    /// The densities [lo, hi] an unresolved material m is held within:
+    /// [rho0 / r, r rho0] for a condensed one (r = trace_density_ratio),
+    /// any for a gas.
+    void
+    trace_density_range(const unsigned int m, double &lo, double &hi) const
+    {
+      const bool condensed = eos[m]->is_condensed();
+      lo = condensed ? eos[m]->reference_density() / trace_density_ratio : 0.;
+      hi =
+        condensed ? eos[m]->reference_density() * trace_density_ratio : 1e300;
+    }
+
+    /// Volume fraction from which a present material's density and energy
+    /// are its own (100 times the presence fraction); below it they are
+    /// pinned to the pressure of the resolved materials.
+    double
+    resolved_fraction() const
+    {
+      return 100. * present_fraction();
     }
   };
 

@@ -60,6 +60,7 @@ namespace regolith::physics
     static constexpr bool has_nonconservative_terms = true;
     static constexpr bool has_relaxation            = true;
     static constexpr bool has_interface_sharpening  = true;
+    static constexpr bool has_trace_materials       = true;
     using Number                                    = VectorizedNumber;
     using StateTensor = dealii::Tensor<1, n_components, Number>;
     using Velocity    = dealii::Tensor<1, dim, Number>;
@@ -319,30 +320,30 @@ namespace regolith::physics
      * (a_k rho_k > 0) in its EOS's admissible set.
      */
     bool
-    is_admissible(const double *w) const
-    {
-      if (!(w[0] > 0.) || !std::isfinite(internal_energy(w)))
-        return false;
-      for (unsigned int m = 0; m < n_materials; ++m)
-        {
-          const double a_k = w[first_volume_fraction + m];
-          const double m_k = w[first_partial_density + m];
-          if (!std::isfinite(a_k) || !std::isfinite(m_k) ||
-              !std::isfinite(w[first_partial_energy + m]))
-            return false;
-          if (a_k >= present_fraction() &&
-              (!(m_k > 0.) ||
-               !materials.eos[m]->is_admissible(m_k / a_k, energy_of(m, w))))
-            return false;
-        }
-      return true;
-    }
+    is_admissible(const double *w) const;
 
     bool
     is_admissible(const double *w, double, double) const
     {
       return is_admissible(w);
     }
+
+    /**
+     * Repairs a cell mean that is inadmissible only through unresolved
+     * materials (present, a_k >= present_fraction(), but below 100 times
+     * it): the mean of admissible points need not be admissible, since a
+     * trace absent at every point can be present at the mean, with a
+     * polynomial's round-off-sized energy. Such a material takes the
+     * energy at the pressure of the resolved materials (its energy floor
+     * if that is inadmissible); one without a positive mass gives its
+     * volume to the largest material and becomes absent. The energy it
+     * gains is taken from the resolved materials by mass; rho, rho u, rho
+     * E and every mass are unchanged. Returns false (@p w unchanged) if
+     * any other part of the mean is inadmissible or the donors cannot
+     * give the energy.
+     */
+    bool
+    repair_mean(double *w) const;
 
     /// What the limiter's energy condition compares with (from the mean).
     struct Margin
@@ -359,27 +360,7 @@ namespace regolith::physics
      * materials present at the mean.
      */
     Margin
-    admissibility_margin(const double *w_mean) const
-    {
-      Margin margin;
-      for (unsigned int m = 0; m < n_materials; ++m)
-        {
-          const double a_k = w_mean[first_volume_fraction + m];
-          const double m_k = w_mean[first_partial_density + m];
-          if (m_k > 0. && a_k >= present_fraction())
-            {
-              const double rho_k = m_k / a_k, e_k = energy_of(m, w_mean);
-              margin.energy[m] =
-                1e-10 *
-                std::abs(e_k -
-                         materials.eos[m]->minimum_internal_energy(rho_k));
-              margin.pressure_floor =
-                std::min(margin.pressure_floor,
-                         materials.eos[m]->pressure(rho_k, e_k));
-            }
-        }
-      return margin;
-    }
+    admissibility_margin(const double *w_mean) const;
 
     /**
      * Every present material with a positive partial density, above e_min
@@ -390,25 +371,7 @@ namespace regolith::physics
      * large tensions that the mixture pressure would take over).
      */
     bool
-    is_inside(const double *w, const Margin &margin) const
-    {
-      for (unsigned int m = 0; m < n_materials; ++m)
-        {
-          const double a_k = w[first_volume_fraction + m];
-          const double m_k = w[first_partial_density + m];
-          if (!(a_k >= present_fraction()))
-            continue;
-          if (!(m_k > 0.))
-            return false;
-          const double rho_k = m_k / a_k, e_k = energy_of(m, w);
-          if (!(e_k > materials.eos[m]->minimum_internal_energy(rho_k) +
-                        margin.energy[m]) ||
-              !(materials.eos[m]->pressure(rho_k, e_k) >=
-                margin.pressure_floor))
-            return false;
-        }
-      return true;
-    }
+    is_inside(const double *w, const Margin &margin) const;
 
     /**
      * Largest t in [0, 1] keeping a_k >= a_min and a_k rho_k >= a_min
@@ -417,24 +380,7 @@ namespace regolith::physics
      * nothing is done).
      */
     double
-    linear_bounds_factor(const double *w_mean, const double *w) const
-    {
-      const double a_min = materials.minimum_volume_fraction;
-      double       t     = 1.;
-      for (unsigned int m = 0; m < n_materials; ++m)
-        {
-          const unsigned int ia = first_volume_fraction + m,
-                             ir = first_partial_density + m;
-          const double lower_a  = a_min;
-          if (w[ia] < lower_a && w_mean[ia] > lower_a)
-            t = std::min(t, (w_mean[ia] - lower_a) / (w_mean[ia] - w[ia]));
-          const double lower_r =
-            w_mean[ia] > 0. ? a_min * w_mean[ir] / w_mean[ia] : 0.;
-          if (w[ir] < lower_r && w_mean[ir] > lower_r)
-            t = std::min(t, (w_mean[ir] - lower_r) / (w_mean[ir] - w[ir]));
-        }
-      return t;
-    }
+    linear_bounds_factor(const double *w_mean, const double *w) const;
 
     /// THINC steepness beta (Multi-material/THINC steepness), 0 without
     /// sharpening.
