@@ -20,7 +20,9 @@
 //     not repaired (false, the mean unchanged), left to the guard;
 //  4. a steel trace expanded to 10 kg/m^3 is held at rho0 / 2, its volume
 //     given back to the gas;
-//  5. an admissible mean is left alone (false).
+//  5. an admissible mean is left alone (false);
+//  6. a trace just below the presence fraction with an energy below its
+//     e_min (present at a point by round-off) is repaired too.
 #include <deal.II/base/parameter_handler.h>
 
 #include <regolith/eos/library.h>
@@ -234,6 +236,29 @@ main()
     const bool repaired = system.repair_mean(w);
     std::cout << "5. admissible mean: repaired " << repaired << '\n';
     ok = ok && !repaired;
+  }
+
+  // 6. A steel trace just below the presence fraction (a = 0.6e-10) with
+  //    the energy of case 1: admissible at the mean, but present at a point
+  //    by round-off, so repaired too.
+  {
+    const double a[3]   = {1. - 0.6e-10 - 1e-12, 1e-12, 0.6e-10};
+    const double rho[3] = {1e-3, 2500., 7950.};
+    const double e[3]   = {e_gas, e_reg, -132.6e3};
+    double       w[n_components];
+    make_state(a, rho, e, -5000., w);
+    const bool   admissible = system.is_admissible(w);
+    const bool   repaired   = system.repair_mean(w);
+    const double e_s        = w[System::first_partial_energy + 2] /
+                       w[System::first_partial_density + 2];
+    const double r_s = w[System::first_partial_density + 2] /
+                       w[System::first_volume_fraction + 2];
+    std::cout << "6. steel trace at a = 0.6e-10 below e_min: admissible "
+              << admissible << ", repaired " << repaired
+              << ", then above e_min: "
+              << (e_s > materials.eos[2]->minimum_internal_energy(r_s)) << '\n';
+    ok = ok && admissible && repaired &&
+         e_s > materials.eos[2]->minimum_internal_energy(r_s);
   }
 
   std::cout << (ok ? "OK" : "FAILED") << '\n';

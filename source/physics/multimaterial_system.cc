@@ -240,7 +240,8 @@ namespace regolith::physics
           return false;
         if (a_k > w[first_volume_fraction + largest])
           largest = m;
-        if (!(a_k >= a_present))
+        // From half the presence fraction: a point can hold it present.
+        if (!(a_k >= 0.5 * a_present))
           continue;
         const double e_k = energy_of(m, w);
         if (m_k > 0. && materials.eos[m]->is_admissible(m_k / a_k, e_k))

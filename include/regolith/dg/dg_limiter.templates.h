@@ -117,29 +117,30 @@ namespace regolith::dg
               w_mean[v][c] = mean[c][v];
             good_mean[v] = system.is_admissible(w_mean[v]);
             if constexpr (System::has_trace_materials)
-              if (!good_mean[v])
-                {
-                  // The mean of admissible points need not be admissible
-                  // (a trace present at the mean only): repaired there, and
-                  // the polynomial shifted by the change (a nodal basis
-                  // sums to one), so the conserved means stay.
-                  double repaired[n_components];
-                  std::copy(w_mean[v], w_mean[v] + n_components, repaired);
-                  if (system.repair_mean(repaired) &&
-                      system.is_admissible(repaired))
-                    {
-                      for (unsigned int c = 0; c < n_components; ++c)
-                        {
-                          const double shift = repaired[c] - w_mean[v][c];
-                          if (shift != 0.)
-                            for (unsigned int i = 0; i < n; ++i)
-                              dofs[c * n + i][v] += shift;
-                          w_mean[v][c] = repaired[c];
-                        }
-                      good_mean[v] = true;
-                      ++repaired_means;
-                    }
-                }
+              {
+                // The mean of admissible points need not be admissible
+                // (a trace present at the mean only), and a trace just
+                // below the presence fraction at the mean can be present
+                // at a point by round-off: repaired at the mean, and the
+                // polynomial shifted by the change (a nodal basis sums
+                // to one), so the conserved means stay.
+                double repaired[n_components];
+                std::copy(w_mean[v], w_mean[v] + n_components, repaired);
+                if (system.repair_mean(repaired) &&
+                    system.is_admissible(repaired))
+                  {
+                    for (unsigned int c = 0; c < n_components; ++c)
+                      {
+                        const double shift = repaired[c] - w_mean[v][c];
+                        if (shift != 0.)
+                          for (unsigned int i = 0; i < n; ++i)
+                            dofs[c * n + i][v] += shift;
+                        w_mean[v][c] = repaired[c];
+                      }
+                    good_mean[v] = true;
+                    ++repaired_means;
+                  }
+              }
             any_good = any_good || good_mean[v];
           }
         if (!any_good)
