@@ -7,6 +7,7 @@ the regolith against time, and the largest pressure on the axis.
 Usage: scripts/plot_impact_2d.py [results/steel_sphere_impact_2d] [out.png]
 """
 import glob
+import re
 import os
 import sys
 
@@ -17,12 +18,15 @@ from vtu_fields import read_step  # noqa: E402
 
 directory = sys.argv[1] if len(sys.argv) > 1 else "results/steel_sphere_impact_2d"
 figure = sys.argv[2] if len(sys.argv) > 2 else "doc/figures/steel_sphere_impact_2d.png"
-interval = 1e-4  # Output interval of the prm
 probes = [np.genfromtxt(f, delimiter=",", names=True)
           for f in sorted(glob.glob(os.path.join(directory, "line_probe_*.csv")))]
 if len(probes) < 2:
     sys.exit("run the prm first: " + directory)
-times = np.arange(len(probes)) * interval
+# The output times, one per line probe: solution.pvd's time steps.
+pvd = open(os.path.join(directory, "solution.pvd")).read()
+times = np.array([float(t) for t in re.findall(r'timestep="([^"]+)"', pvd)])
+times = np.unique(times)[:len(probes)]
+probes = probes[:len(times)]
 y = probes[0]["y"]
 steel_tip, shock, p_max = [], [], []
 for p in probes:
