@@ -221,10 +221,18 @@ namespace regolith::physics
   bool
   MultiMaterialSystem<dim, n_materials_>::repair_mean(double *w_mean) const
   {
-    if (!(w_mean[0] > 0.) || !std::isfinite(internal_energy(w_mean)))
-      return false;
     const double a_present  = present_fraction(),
                  a_resolved = materials.resolved_fraction();
+    // Called for every cell mean: most hold no unresolved material.
+    bool candidate = false;
+    for (unsigned int m = 0; m < n_materials; ++m)
+      {
+        const double a_k = w_mean[first_volume_fraction + m];
+        candidate = candidate || (a_k >= 0.5 * a_present && a_k < a_resolved);
+      }
+    if (!candidate || !(w_mean[0] > 0.) ||
+        !std::isfinite(internal_energy(w_mean)))
+      return false;
     double w[n_components];
     std::copy(w_mean, w_mean + n_components, w);
     std::array<bool, n_materials> broken{}, donor{};
