@@ -329,18 +329,21 @@ namespace regolith::physics
     }
 
     /**
-     * Repairs a cell mean that is inadmissible only through unresolved
-     * materials (present, a_k >= present_fraction(), but below 100 times
-     * it): the mean of admissible points need not be admissible, since a
-     * trace absent at every point can be present at the mean, with a
-     * polynomial's round-off-sized energy. Such a material takes the
-     * energy at the pressure of the resolved materials (its energy floor
-     * if that is inadmissible); one without a positive mass gives its
-     * volume to the largest material and becomes absent. The energy it
-     * gains is taken from the resolved materials by mass; rho, rho u, rho
-     * E and every mass are unchanged. Returns false (@p w unchanged) if
-     * any other part of the mean is inadmissible or the donors cannot
-     * give the energy.
+     * Repairs a cell mean in which an unresolved material (from half the
+     * presence fraction, since a point of the polynomial can hold it
+     * present by round-off, to MaterialList::resolved_fraction()) is
+     * outside its EOS's admissible set: the mean of admissible points need
+     * not be admissible (a trace absent at every point can be present at
+     * the mean, with a polynomial's round-off-sized energy). Such a
+     * material is held within its trace density range (rho0 if it cannot
+     * be at the pressure there) and takes the energy at the pressure of
+     * the resolved materials; one without a positive mass gives its volume
+     * to the largest material and becomes absent. The largest material
+     * does the work p dV of the volume it gives or takes, and the resolved
+     * materials pay the energy change by mass: rho, rho u, rho E, every
+     * mass, sum a_k and sum a_k rho_k e_k are unchanged. Returns false
+     * (@p w unchanged) if there is nothing to repair, a resolved material
+     * is inadmissible, or the result would not be admissible.
      */
     bool
     repair_mean(double *w) const;
