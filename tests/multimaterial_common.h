@@ -6,14 +6,17 @@
 #pragma once
 
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
 
 #include <regolith/base/application.h>
+#include <regolith/eos/library.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -77,6 +80,29 @@ namespace multimaterial_test
     if (log)
       *log = captured.str();
     return status;
+  }
+
+  /// An equation of state from the text of its prm section.
+  inline std::shared_ptr<const regolith::eos::EquationOfState>
+  make_eos(const std::string &text)
+  {
+    dealii::ParameterHandler prm;
+    regolith::eos::declare_parameters(prm);
+    prm.parse_input_from_string(text);
+    return regolith::eos::create(prm, "Equation of state");
+  }
+
+  /// A number from summary.json in "out" (NaN if it is not there).
+  inline double
+  summary_value(const std::string &key)
+  {
+    std::ifstream     in("out/summary.json");
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string all = text.str();
+    const auto        at  = all.find("\"" + key + "\":");
+    return at == std::string::npos ? std::nan("") :
+                                     std::stod(all.substr(at + key.size() + 3));
   }
 
   /// The last line probe of the run in "out".

@@ -20,28 +20,16 @@
 // Then a cavitated steel trace in the gas (below): Relaxation =
 // equilibrium closes it to the common pressure in one call (to 1e-8), the
 // linearized steps do not (their pressures still differ by more than 1 %).
-#include <deal.II/base/parameter_handler.h>
-
-#include <regolith/eos/library.h>
 #include <regolith/physics/multimaterial_system.h>
 
 #include <cmath>
 #include <iomanip>
 #include <iostream>
 
-using namespace regolith;
+#include "multimaterial_common.h"
 
-namespace
-{
-  std::shared_ptr<const eos::EquationOfState>
-  make_eos(const std::string &text)
-  {
-    dealii::ParameterHandler prm;
-    eos::declare_parameters(prm);
-    prm.parse_input_from_string(text);
-    return eos::create(prm, "Equation of state");
-  }
-} // namespace
+using namespace regolith;
+using multimaterial_test::make_eos;
 
 int
 main()

@@ -23,30 +23,21 @@
 //  5. an admissible mean is left alone (false);
 //  6. a trace just below the presence fraction with an energy below its
 //     e_min (present at a point by round-off) is repaired too.
-#include <deal.II/base/parameter_handler.h>
-
-#include <regolith/eos/library.h>
 #include <regolith/physics/multimaterial_system.h>
 
 #include <cmath>
 #include <iomanip>
 #include <iostream>
 
+#include "multimaterial_common.h"
+
 using namespace regolith;
+using multimaterial_test::make_eos;
 
 namespace
 {
   using System                        = physics::MultiMaterialSystem<2, 3>;
   constexpr unsigned int n_components = System::n_components;
-
-  std::shared_ptr<const eos::EquationOfState>
-  make_eos(const std::string &text)
-  {
-    dealii::ParameterHandler prm;
-    eos::declare_parameters(prm);
-    prm.parse_input_from_string(text);
-    return eos::create(prm, "Equation of state");
-  }
 
   /// A mean of the three materials moving at (0, u): volume fractions,
   /// densities and specific energies per material; no dissipated energy.

@@ -12,29 +12,20 @@
 //     10 kg/m^3 is held at rho0 / 2 (Trace density ratio 2), at the gas's
 //     pressure; its volume comes from the gas (sum a = 1), mass kept
 //     exactly, sum a_k rho_k e_k equal to the mixture's internal energy.
-#include <deal.II/base/parameter_handler.h>
-
-#include <regolith/eos/library.h>
 #include <regolith/physics/multimaterial_system.h>
 
 #include <cmath>
 #include <iomanip>
 #include <iostream>
 
+#include "multimaterial_common.h"
+
 using namespace regolith;
+using multimaterial_test::make_eos;
 
 namespace
 {
   using System = physics::MultiMaterialSystem<1, 2>;
-
-  std::shared_ptr<const eos::EquationOfState>
-  make_eos(const std::string &text)
-  {
-    dealii::ParameterHandler prm;
-    eos::declare_parameters(prm);
-    prm.parse_input_from_string(text);
-    return eos::create(prm, "Equation of state");
-  }
 
   /// A state of gas and steel at rest: volume fractions, densities and
   /// specific energies.

@@ -66,7 +66,7 @@ namespace regolith::dg
 
 
   template <int dim>
-  void
+  double
   TimeIntegrator<dim>::perform_time_step(const DGOperatorBase<dim> &op,
                                          const double               time,
                                          const double               dt,
@@ -74,8 +74,13 @@ namespace regolith::dg
   {
     // After every stage: the system's pointwise relaxation, then the
     // limiter.
-    const auto limit = [&op](VectorType &w) {
+    // What relax() removes from a stage state reaches the new state with
+    // that state's weight in it (SSP RK3: 1/6, 2/3, 1; the low-storage
+    // schemes: only through the rates, i.e. not, except the last).
+    double     removed = 0.;
+    const auto limit   = [&op, &removed](VectorType &w, const double weight) {
       op.relax(w);
+      removed += weight * op.take_removed_energy();
       op.limit(w);
     };
     if (scheme == TimeSteppingScheme::ssp_rk3)
@@ -88,18 +93,18 @@ namespace regolith::dg
         op.apply(time, solution, stage_rate);
         stage_state = solution;
         stage_state.add(dt, stage_rate);
-        limit(stage_state);
+        limit(stage_state, 1. / 6.);
 
         op.apply(time + dt, stage_state, stage_rate);
         stage_state.add(dt, stage_rate);
         stage_state.sadd(0.25, 0.75, solution);
-        limit(stage_state);
+        limit(stage_state, 2. / 3.);
 
         op.apply(time + 0.5 * dt, stage_state, stage_rate);
         stage_state.add(dt, stage_rate);
         solution.sadd(1. / 3., 2. / 3., stage_state);
-        limit(solution);
-        return;
+        limit(solution, 1.);
+        return removed;
       }
 
     const unsigned int n = b.size();
@@ -123,10 +128,10 @@ namespace regolith::dg
                                         next,
                                         solution);
             if (!last)
-              limit(next);
+              limit(next, 0.);
           }
-        limit(solution);
-        return;
+        limit(solution, 1.);
+        return removed;
       }
 
     // Stage i reads r_i (r_0 = w) and leaves r_{i+1} in stage_state.
@@ -142,9 +147,10 @@ namespace regolith::dg
                                    solution,
                                    stage_state);
         if (!last)
-          limit(stage_state);
+          limit(stage_state, 0.);
       }
-    limit(solution);
+    limit(solution, 1.);
+    return removed;
   }
 
   template class TimeIntegrator<1>;

@@ -29,6 +29,24 @@
 
 namespace regolith::drivers
 {
+  namespace
+  {
+    /// "  dt from (x, y): c = ..., |u| = ..." for the progress line.
+    template <int dim>
+    std::string
+    fastest_point_text(const dg::AdmissibilityReport<dim> &report)
+    {
+      std::ostringstream text;
+      text << "  dt from (" << std::setprecision(4);
+      for (unsigned int d = 0; d < dim; ++d)
+        text << (d ? ", " : "") << report.fastest_position[d];
+      text << "): c " << std::setprecision(3) << report.fastest_sound_speed
+           << ", |u| " << report.fastest_flow_speed;
+      return text.str();
+    }
+  } // namespace
+
+
   template <int dim>
   void
   DGDriver<dim>::declare_parameters(dealii::ParameterHandler &prm)
@@ -579,13 +597,17 @@ namespace regolith::drivers
         for (unsigned int retry = 0;; ++retry)
           {
             stepping_timer.start();
-            integrator.perform_time_step(*op, time, taken_dt, solution);
+            const double removed =
+              integrator.perform_time_step(*op, time, taken_dt, solution);
             stepping_timer.stop();
             dof_steps += dof_handler.n_dofs();
             dt =
               op->compute_time_step(solution, run_settings.courant, admissible);
             if (all_admissible())
-              break;
+              {
+                result.removed_energy += removed;
+                break;
+              }
             if (retry == run_settings.max_step_retries)
               {
                 ++step;
@@ -673,7 +695,8 @@ namespace regolith::drivers
                      wall_timer.wall_time(),
                      dof_steps * result.n_rk_stages /
                        std::max(stepping_timer.wall_time(), 1e-30),
-                     adaptation.enabled() ? tria->n_global_active_cells() : 0);
+                     adaptation.enabled() ? tria->n_global_active_cells() : 0,
+                     fastest_point_text(admissible));
       }
     // A final checkpoint lets a later run go on (e.g. to a later end time);
     // it is taken before the step-limit output below, which a continuation
@@ -724,6 +747,20 @@ namespace regolith::drivers
                   " step(s) were repeated with half the step size after an "
                   "inadmissible state (Time stepping/Step retries); a "
                   "smaller Courant number avoids that work.");
+    if (result.removed_energy != 0.)
+      {
+        char text[256];
+        std::snprintf(text,
+                      sizeof(text),
+                      "%.6g J of total energy (%.3g of the initial total) "
+                      "left the mixture at energy ceilings",
+                      result.removed_energy,
+                      result.removed_energy /
+                        std::max(std::abs(initial_integrals.energy), 1e-300));
+        log.message(std::string(text) +
+                    " (Multi-material/Material N/Maximum specific internal "
+                    "energy).");
+      }
     if (result.n_repaired_means > 0)
       log.message(std::to_string(result.n_repaired_means) +
                   " cell mean(s) held a trace material outside its EOS's "

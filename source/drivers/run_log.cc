@@ -44,7 +44,8 @@ namespace regolith::drivers
                    const double             end_time,
                    const double             wall_time,
                    const double             throughput,
-                   const unsigned long long n_cells)
+                   const unsigned long long n_cells,
+                   const std::string       &where)
   {
     if (!root || quiet)
       return;
@@ -65,7 +66,7 @@ namespace regolith::drivers
                 throughput);
     if (n_cells > 0)
       std::printf("  %llu cells", n_cells);
-    std::printf("\n");
+    std::printf("%s\n", where.c_str());
     std::fflush(stdout);
   }
 

@@ -867,6 +867,32 @@ namespace regolith::physics
           if (converged)
             break;
         }
+
+    // Energy ceilings (MaterialList::energy_ceiling()): what a present
+    // material holds above its ceiling leaves the mixture (the operator
+    // adds it up). Not given to the other materials: for the background
+    // gas it is the work the relaxation made a solid do on the stand-in for
+    // vacuum, and the steel vapour of a gas cell would take it.
+    if (materials.has_energy_ceilings())
+      {
+        material_states(n, states, t);
+        for (unsigned int q = 0; q < n; ++q)
+          for (unsigned int v = 0; v < n_simd_lanes; ++v)
+            for (unsigned int m = 0; m < n_materials; ++m)
+              {
+                const double ceiling = materials.energy_ceiling(m);
+                const double mass    = w[q][first_partial_density + m][v];
+                // e_k as the solver sees it: from the partial energy, or
+                // from the mixture's where the material is alone.
+                if (w[q][first_volume_fraction + m][v] >= present_fraction() &&
+                    mass > 0. && t.e_k[m][q][v] > ceiling)
+                  {
+                    w[q][State::energy][v] -= mass * (t.e_k[m][q][v] - ceiling);
+                    w[q][first_partial_energy + m][v] = mass * ceiling;
+                  }
+              }
+      }
+
     for (unsigned int q = 0; q < n; ++q)
       for (unsigned int v = 0; v < n_simd_lanes; ++v)
         {

@@ -175,6 +175,18 @@ namespace regolith::problem
                           Patterns::List(Patterns::Double(), 3, 3),
                           "Where the file's origin goes, x, y, z in metres "
                           "(after scaling).");
+        prm.declare_entry(
+          "Maximum specific internal energy",
+          "0",
+          Patterns::Double(0.),
+          "0: none. Otherwise (J/kg) the relaxation leaves this material's "
+          "specific internal energy at most this; the excess leaves the "
+          "mixture (the total is reported at the end of the run and in "
+          "summary.json). For a tenuous background gas standing in for "
+          "vacuum: pressed to a solid's pressure p by the relaxation (de = "
+          "-p dv) it would be shock-heated to e ~ p / rho (1e12 J/kg at 1e9 "
+          "Pa and 1e-3 kg/m^3), and its sound speed would set the time "
+          "step.");
         prm.enter_subsection("Equation of state");
         eos::declare_parameters(prm);
         prm.leave_subsection();
@@ -279,6 +291,8 @@ namespace regolith::problem
               path + "/Shape file"));
           }
 
+        materials.energy_ceilings.push_back(
+          prm.get_double("Maximum specific internal energy"));
         prm.enter_subsection("Equation of state");
         materials.eos.push_back(eos::create(prm, path + "/Equation of state"));
         prm.leave_subsection();
@@ -355,6 +369,12 @@ namespace regolith::problem
           "inadmissible state (density " + std::to_string(state[m].density) +
             ", pressure " + std::to_string(state[m].pressure) +
             " at x = " + point_text(x) + ") for this equation of state");
+        check_input(!(fraction[m] > 0.) || e <= materials.energy_ceiling(m),
+                    "Multi-material/Material " + std::to_string(m + 1) +
+                      "/Maximum specific internal energy",
+                    "at least the initial state's specific internal energy (" +
+                      std::to_string(e) + " J/kg at x = " + point_text(x) +
+                      "), or 0 for none");
         w[i_alpha + m]  = a[m];
         w[i_rho + m]    = a[m] * state[m].density;
         w[i_energy + m] = a[m] * state[m].density * e;

@@ -50,6 +50,10 @@ namespace regolith::dg
     double             density = 0., internal_energy = 0.;
     /// All components of the state there.
     std::vector<double> state;
+    /// The point that set the time step (all ranks): where, and its sound
+    /// speed (as raised for the step) and flow speed.
+    dealii::Point<dim> fastest_position;
+    double             fastest_sound_speed = 0., fastest_flow_speed = 0.;
   };
 
   /// What the operator needs beyond the mesh: EOS, flux, boundaries.
@@ -199,6 +203,12 @@ namespace regolith::dg
     /// without traces.
     virtual unsigned long
     take_repaired_means() const = 0;
+
+    /// Total energy (J, per metre in 2D) that relax() removed since the
+    /// last call (energy ceilings of the multi-material system, summed over
+    /// the ranks), then reset to zero.
+    virtual double
+    take_removed_energy() const = 0;
 
     virtual const MatrixFreeType &
     get_matrix_free() const = 0;

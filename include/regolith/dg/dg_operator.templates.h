@@ -21,6 +21,7 @@
 #include <regolith/physics/multimaterial_system.h>
 #include <regolith/physics/numerical_flux.h>
 
+#include <array>
 #include <functional>
 #include <limits>
 
@@ -193,6 +194,9 @@ namespace regolith::dg
 
     unsigned long
     take_repaired_means() const override;
+
+    double
+    take_removed_energy() const override;
 
     const MatrixFreeType &
     get_matrix_free() const override
@@ -372,6 +376,8 @@ namespace regolith::dg
     mutable dealii::Vector<float> blending;
     /// Means repaired by limit() (System::repair_mean()) on this rank.
     mutable unsigned long repaired_means = 0;
+    /// Total energy relax() removed on this rank (energy ceilings).
+    mutable double removed_energy = 0.;
 
     void
     setup_limiter();
@@ -1005,6 +1011,10 @@ namespace regolith::dg
     CellEvaluation         phi(matrix_free);
     double                 max_rate = 0.;
     report                          = AdmissibilityReport<dim>();
+    // The point with the largest rate: (cell batch, lane, point), its c and
+    // |u|.
+    std::array<unsigned int, 3> fastest{{0, 0, 0}};
+    double                      fastest_c[2] = {0., 0.};
     for (unsigned int cell = 0; cell < matrix_free.n_cell_batches(); ++cell)
       {
         phi.reinit(cell);
@@ -1059,6 +1069,12 @@ namespace regolith::dg
               }
             for (unsigned int v = 0; v < n_lanes; ++v)
               {
+                if (rate[v] > max_rate)
+                  {
+                    fastest      = {cell, v, q};
+                    fastest_c[0] = point_c[q][v];
+                    fastest_c[1] = point_u[q].norm()[v];
+                  }
                 max_rate             = std::max(max_rate, rate[v]);
                 const double density = point_thermo.rho[q][v];
                 const double energy  = point_thermo.e[q][v];
@@ -1078,9 +1094,33 @@ namespace regolith::dg
               }
           }
       }
-    max_rate = dealii::Utilities::MPI::max(
-      max_rate,
-      matrix_free.get_dof_handler().get_communicator());
+    // The global maximum and the rank that has it, which tells the others
+    // where it is.
+    const MPI_Comm comm = matrix_free.get_dof_handler().get_communicator();
+    struct
+    {
+      double rate;
+      int    rank;
+    } local{max_rate,
+            static_cast<int>(dealii::Utilities::MPI::this_mpi_process(comm))},
+      global{0., 0};
+    MPI_Allreduce(&local, &global, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm);
+    max_rate              = global.rate;
+    double where[dim + 2] = {};
+    if (local.rank == global.rank && matrix_free.n_cell_batches() > 0)
+      {
+        const dealii::Point<dim> x =
+          point_location(fastest[0], fastest[1], fastest[2]);
+        for (unsigned int d = 0; d < dim; ++d)
+          where[d] = x[d];
+        where[dim]     = fastest_c[0];
+        where[dim + 1] = fastest_c[1];
+      }
+    MPI_Bcast(where, dim + 2, MPI_DOUBLE, global.rank, comm);
+    for (unsigned int d = 0; d < dim; ++d)
+      report.fastest_position[d] = where[d];
+    report.fastest_sound_speed = where[dim];
+    report.fastest_flow_speed  = where[dim + 1];
     // The stability limit C/(2k+1) and, with the positivity limiter, the
     // condition of Zhang & Shu (2010) on the smallest Gauss-Lobatto
     // weight (PositivityPoints).
@@ -1121,9 +1161,18 @@ namespace regolith::dg
               for (unsigned int c = 0; c < n_components; ++c)
                 for (unsigned int v = n_lanes; v < Number::size(); ++v)
                   values_m[q][c][v] = values_m[q][c][0];
-            system.relax(n_q, values_m.data());
+            Number energy_before = Number();
             for (unsigned int q = 0; q < n_q; ++q)
-              phi.submit_dof_value(values_m[q], q);
+              energy_before += values_m[q][State::energy] * phi.JxW(q);
+            system.relax(n_q, values_m.data());
+            Number energy_after = Number();
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                energy_after += values_m[q][State::energy] * phi.JxW(q);
+                phi.submit_dof_value(values_m[q], q);
+              }
+            for (unsigned int v = 0; v < n_lanes; ++v)
+              removed_energy += energy_before[v] - energy_after[v];
             inverse.transform_from_q_points_to_basis(n_components,
                                                      phi.begin_dof_values(),
                                                      phi.begin_dof_values());
@@ -1132,6 +1181,19 @@ namespace regolith::dg
       }
     else
       (void)solution;
+  }
+
+
+
+  template <int dim, int k, typename System>
+  double
+  DGOperator<dim, k, System>::take_removed_energy() const
+  {
+    const double total = dealii::Utilities::MPI::sum(
+      removed_energy,
+      matrix_free.get_dof_handler().get_communicator());
+    removed_energy = 0.;
+    return total;
   }
 
 

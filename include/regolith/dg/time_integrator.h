@@ -46,7 +46,10 @@ namespace regolith::dg
     void
     reinit(const VectorType &solution);
 
-    void
+    /// One step; returns the total energy that the operator's relax()
+    /// removed from the new state (DGOperatorBase::take_removed_energy(),
+    /// each stage's part weighted by its share of the new state).
+    double
     perform_time_step(const DGOperatorBase<dim> &op,
                       double                     time,
                       double                     dt,

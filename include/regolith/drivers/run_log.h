@@ -35,7 +35,8 @@ namespace regolith::drivers
              double             end_time,
              double             wall_time,
              double             throughput,
-             unsigned long long n_cells = 0);
+             unsigned long long n_cells = 0,
+             const std::string &where   = "");
 
     void
     finish(unsigned int n_steps, double wall_time, double throughput) const;

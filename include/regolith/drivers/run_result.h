@@ -18,9 +18,12 @@ namespace regolith::drivers
     /// Cell means whose trace materials the limiter repaired
     /// (MultiMaterialSystem::repair_mean()), retried attempts included.
     unsigned long n_repaired_means = 0;
-    double        final_time = 0., wall_time = 0., time_stepping_time = 0.;
-    double        throughput  = 0.;
-    double        mass_change = 0., momentum_change = 0., energy_change = 0.;
+    /// Total energy removed at energy ceilings (multi-material relax()) by
+    /// the accepted steps of this run (J; J/m in 2D, J/m^2 in 1D).
+    double removed_energy = 0.;
+    double final_time = 0., wall_time = 0., time_stepping_time = 0.;
+    double throughput  = 0.;
+    double mass_change = 0., momentum_change = 0., energy_change = 0.;
     /// Extrema of the final state over the quadrature points.
     double min_density = 0., max_density = 0., min_pressure = 0.,
            max_pressure = 0.;

@@ -5,6 +5,7 @@
 #include <regolith/eos/equation_of_state.h>
 
 #include <algorithm>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -55,6 +56,8 @@ namespace regolith::physics
     /// positivity wave speed by at most this factor (Multi-material/Wave
     /// speed raise limit).
     double wave_speed_raise_limit = 4.;
+    /// See energy_ceiling().
+    std::vector<double> energy_ceilings;
 
     unsigned int
     size() const
@@ -72,6 +75,27 @@ namespace regolith::physics
     energy_floor(const unsigned int m) const
     {
       return m < energy_floors.size() ? energy_floors[m] : 0.;
+    }
+
+    /// The highest specific internal energy relax() leaves material @p m
+    /// (Multi-material/Material N/Maximum specific internal energy; the
+    /// excess leaves the mixture), for a background gas standing in for
+    /// vacuum; +infinity where none is set.
+    double
+    energy_ceiling(const unsigned int m) const
+    {
+      return m < energy_ceilings.size() && energy_ceilings[m] > 0. ?
+               energy_ceilings[m] :
+               std::numeric_limits<double>::infinity();
+    }
+
+    /// Whether any material has an energy_ceiling().
+    bool
+    has_energy_ceilings() const
+    {
+      return std::any_of(energy_ceilings.begin(),
+                         energy_ceilings.end(),
+                         [](const double e) { return e > 0.; });
     }
 
     /// Fills energy_floor() from the equations of state.
