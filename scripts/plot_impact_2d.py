@@ -75,3 +75,35 @@ fig.suptitle("10 t steel impactor (2D planar), 5 km/s into CI/CM Tillotson: "
 fig.tight_layout()
 fig.savefig(figure, dpi=110)
 print("wrote", figure)
+
+# The budget from statistics.csv: total energy (it falls by what leaves
+# through the outflow boundaries and at the energy ceilings), the steel's
+# mass and volume (no steel leaves the box), the regolith's volume.
+stats = np.genfromtxt(os.path.join(directory, "statistics.csv"), delimiter=",",
+                      names=True)
+fig, axes = plt.subplots(1, 3, figsize=(12, 3.4))
+axes[0].plot(stats["time"] * 1e3, stats["energy"] / stats["energy"][0])
+axes[0].set_ylabel("total energy / initial")
+axes[1].plot(stats["time"] * 1e3, stats["mass_steel"] / stats["mass_steel"][0],
+             label="steel mass")
+axes[1].plot(stats["time"] * 1e3,
+             stats["volume_steel"] / stats["volume_steel"][0],
+             label="steel volume")
+axes[1].set_ylabel("/ initial")
+axes[1].legend(fontsize=8)
+axes[2].plot(stats["time"] * 1e3, stats["volume_regolith"] -
+             stats["volume_regolith"][0])
+axes[2].set_ylabel("regolith volume change [m^2]")
+for ax in axes:
+    ax.set_xlabel("t [ms]")
+fig.tight_layout()
+budget = figure.replace(".png", "_budget.png")
+fig.savefig(budget, dpi=110)
+print("wrote", budget)
+for row in (0, len(stats) // 2, len(stats) - 1):
+    print("t = %.3e s: energy %.6f of the initial, steel mass %.9f, steel "
+          "volume %.4f, regolith volume change %.4f m^2"
+          % (stats["time"][row], stats["energy"][row] / stats["energy"][0],
+             stats["mass_steel"][row] / stats["mass_steel"][0],
+             stats["volume_steel"][row] / stats["volume_steel"][0],
+             stats["volume_regolith"][row] - stats["volume_regolith"][0]))

@@ -215,20 +215,47 @@ namespace regolith::physics
     return true;
   }
 
+  /// Volume fraction from which material @p m's density and energy are
+  /// its own: MaterialList::resolved_fraction(), for a condensed
+  /// material at least 1e-4. Below that a solid or liquid in a cell is a
+  /// spray of grains or fragments whose density m_k / a_k is a ratio of
+  /// small polynomials (the 2D impact stopped on regolith at 1.9e-5 of a
+  /// gas cell's volume and 99.7 % of its mass, at 7.5 rho0); it is held
+  /// within its trace density range at the pressure of the others.
+  double
+  resolved_fraction_of(const MaterialList &materials, const unsigned int m)
+  {
+    return materials.eos[m]->is_condensed() ?
+             std::max(materials.resolved_fraction(), 1e-4) :
+             materials.resolved_fraction();
+  }
+
 
 
   template <int dim, int n_materials_>
   bool
   MultiMaterialSystem<dim, n_materials_>::repair_mean(double *w_mean) const
   {
-    const double a_present  = present_fraction(),
-                 a_resolved = materials.resolved_fraction();
-    // Called for every cell mean: most hold no unresolved material.
+    const double a_present = present_fraction();
+    // Repaired if inadmissible: unresolved materials, and condensed ones
+    // below 1 % of the cell (a resolved spray: steel at 1.1e-4 of a gas
+    // cell, 99.9 % of its mass, at 2 rho0 below its cold curve stopped the
+    // 2D impact at 0.24 ms).
+    std::array<double, n_materials> a_resolved, a_repaired;
+    for (unsigned int m = 0; m < n_materials; ++m)
+      {
+        a_resolved[m] = resolved_fraction_of(materials, m);
+        a_repaired[m] = materials.eos[m]->is_condensed() ?
+                          std::max(a_resolved[m], 1e-2) :
+                          a_resolved[m];
+      }
+    // Called for every cell mean: most hold no such material.
     bool candidate = false;
     for (unsigned int m = 0; m < n_materials; ++m)
       {
         const double a_k = w_mean[first_volume_fraction + m];
-        candidate = candidate || (a_k >= 0.5 * a_present && a_k < a_resolved);
+        candidate =
+          candidate || (a_k >= 0.5 * a_present && a_k < a_repaired[m]);
       }
     if (!candidate || !(w_mean[0] > 0.) ||
         !std::isfinite(internal_energy(w_mean)))
@@ -254,7 +281,7 @@ namespace regolith::physics
         const double e_k = energy_of(m, w);
         if (m_k > 0. && materials.eos[m]->is_admissible(m_k / a_k, e_k))
           {
-            if (a_k >= a_resolved)
+            if (a_k >= a_resolved[m])
               {
                 p_sum += a_k * materials.eos[m]->pressure(m_k / a_k, e_k);
                 a_sum += a_k;
@@ -262,7 +289,7 @@ namespace regolith::physics
                 donor_mass += m_k;
               }
           }
-        else if (a_k >= a_resolved)
+        else if (a_k >= a_repaired[m])
           return false;
         else
           broken[m] = any = true;
@@ -319,7 +346,7 @@ namespace regolith::physics
                                  w[first_volume_fraction + largest]);
     w[first_partial_energy + largest] += work;
     gained += work;
-    if (!(w[first_volume_fraction + largest] >= a_resolved))
+    if (!(w[first_volume_fraction + largest] >= a_resolved[largest]))
       return false;
     for (unsigned int m = 0; m < n_materials; ++m)
       if (donor[m])
@@ -423,9 +450,9 @@ namespace regolith::physics
     static thread_local dealii::AlignedVector<Number> unraised;
     if (unraised.size() < n)
       unraised.resize(n);
-    const Number a_resolved(materials.resolved_fraction());
     for (unsigned int m = 0; m < n_materials; ++m)
       {
+        const Number a_resolved(resolved_fraction_of(materials, m));
         for (unsigned int q = 0; q < n; ++q)
           unraised[q] = thermo.c_k[m][q];
         materials.eos[m]->positivity_wave_speed(n,
@@ -541,7 +568,9 @@ namespace regolith::physics
     // material that becomes present holds a negative energy. The energy
     // reset below then makes the sum match the mixture energy again.
     {
-      const Number a_resolved(materials.resolved_fraction());
+      std::array<Number, n_materials> a_resolved;
+      for (unsigned int m = 0; m < n_materials; ++m)
+        a_resolved[m] = resolved_fraction_of(materials, m);
       material_states(n, states, t);
       for (unsigned int m = 0; m < n_materials; ++m)
         materials.eos[m]->pressure(n,
@@ -554,7 +583,7 @@ namespace regolith::physics
           for (unsigned int m = 0; m < n_materials; ++m)
             {
               const Number resolved =
-                greater(w[q][first_volume_fraction + m], a_resolved);
+                greater(w[q][first_volume_fraction + m], a_resolved[m]);
               sum +=
                 select(resolved, w[q][first_volume_fraction + m] * t.p_k[m][q]);
               a += select(resolved, w[q][first_volume_fraction + m]);
@@ -606,7 +635,7 @@ namespace regolith::physics
               // the trace range of its EOS (trace_density_range()).
               const Number present_unresolved =
                 (one - greater(a_present, a_k)) *
-                (one - greater(a_k, a_resolved)) * t.y_k[m][q];
+                (one - greater(a_k, a_resolved[m])) * t.y_k[m][q];
               // (Not so dense that a_k = m_k / rho_k falls below a_min.)
               const Number clamped =
                 std::min(std::min(std::max(t.rho_k[m][q], Number(rho_lo[m])),
@@ -618,6 +647,22 @@ namespace regolith::physics
                   one,
                   clamped,
                   t.rho_k[m][q]);
+              // An absent condensed material denser than its trace range (a
+              // mass carried into a cell whose volume fraction stayed at the
+              // floor: regolith spray at 3.5e9 kg/m^3 in the 2D impact) is
+              // given the volume of that density, at most 1 %, so that the
+              // polynomials between its points do not make it present far
+              // compressed.
+              const Number absent_dense =
+                greater(a_present, a_k) * defined *
+                greater(t.rho_k[m][q], Number(rho_hi[m]));
+              t.rho_k[m][q] =
+                dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
+                  absent_dense,
+                  one,
+                  std::max(Number(rho_hi[m]), m_k / Number(0.01)),
+                  t.rho_k[m][q]);
+              moved_k[q] += absent_dense;
             }
           materials.eos[m]->internal_energy(n,
                                             t.rho_k[m].data(),
@@ -628,14 +673,14 @@ namespace regolith::physics
                                                     e_roundtrip.data());
           for (unsigned int q = 0; q < n; ++q)
             {
-              const Number a_k                = w[q][first_volume_fraction + m];
-              Number       pinned             = one - greater(a_k, a_resolved);
+              const Number a_k    = w[q][first_volume_fraction + m];
+              Number       pinned = one - greater(a_k, a_resolved[m]);
               Number       resolved_elsewhere = Number();
               for (unsigned int j = 0; j < n_materials; ++j)
                 resolved_elsewhere =
                   std::max(resolved_elsewhere,
                            greater(w[q][first_volume_fraction + j],
-                                   a_resolved));
+                                   a_resolved[j]));
               // Where some material is resolved: a defined density and an
               // admissible new energy (finite, above e_min: greater() is
               // false for NaN) give m_k e(rho_k, p_ref), so that the energy
@@ -679,13 +724,13 @@ namespace regolith::physics
           Number a_res = Number();
           for (unsigned int m = 0; m < n_materials; ++m)
             a_res +=
-              select(greater(w[q][first_volume_fraction + m], a_resolved),
+              select(greater(w[q][first_volume_fraction + m], a_resolved[m]),
                      w[q][first_volume_fraction + m]);
           const Number share = select(greater(a_res, tiny), t.e[q] / a_res);
           for (unsigned int m = 0; m < n_materials; ++m)
             {
               const Number resolved =
-                greater(w[q][first_volume_fraction + m], a_resolved);
+                greater(w[q][first_volume_fraction + m], a_resolved[m]);
               const Number da =
                 select(resolved, share * w[q][first_volume_fraction + m]);
               w[q][first_volume_fraction + m] -= da;
