@@ -93,12 +93,9 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   physics::MaterialList                    materials;
-  materials.names                   = {"gas", "steel"};
-  materials.eos                     = {make_eos("set Model = ideal gas\n"
-                                                "subsection Ideal gas\n"
-                                                "  set Gamma = 1.6666666666666667\n"
-                                                "end\n"),
-                                       make_eos("set Model = Mie-Gruneisen\n")};
+  materials.names = {"gas", "steel"};
+  materials.eos   = {make_eos(multimaterial_test::monatomic_gas),
+                     make_eos("set Model = Mie-Gruneisen\n")};
   materials.minimum_volume_fraction = 1e-12;
   materials.exact_relaxation        = true;
   materials.energy_reset            = physics::MaterialList::EnergyReset::mass;

@@ -92,6 +92,22 @@ namespace multimaterial_test
     return regolith::eos::create(prm, "Equation of state");
   }
 
+  /// The tenuous background gas of the steel tests: ideal gas 5/3.
+  inline const char *const monatomic_gas = "set Model = ideal gas\n"
+                                           "subsection Ideal gas\n"
+                                           "  set Gamma = 1.6666666666666667\n"
+                                           "end\n";
+
+  /// Mie-Gruneisen steel without tension (p >= 0, no cold curve below
+  /// rho0), as in the impact prm before 2026-12-20 (session 4).
+  inline const char *const steel_without_tension =
+    "set Model = Mie-Gruneisen\n"
+    "subsection Mie-Gruneisen\n"
+    "  set Minimum pressure = 0\n"
+    "  set Tension cutoff start = 1\n"
+    "  set Tension cutoff zero = 1\n"
+    "end\n";
+
   /// A number from summary.json in "out" (NaN if it is not there).
   inline double
   summary_value(const std::string &key)

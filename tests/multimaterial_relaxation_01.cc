@@ -37,10 +37,7 @@ main()
   using System = physics::MultiMaterialSystem<1, 2>;
   physics::MaterialList materials;
   materials.names       = {"gas", "steel"};
-  materials.eos         = {make_eos("set Model = ideal gas\n"
-                                    "subsection Ideal gas\n"
-                                    "  set Gamma = 1.6666666666666667\n"
-                                    "end\n"),
+  materials.eos         = {make_eos(multimaterial_test::monatomic_gas),
                            make_eos("set Model = Mie-Gruneisen\n")};
   const double rho_k[2] = {1e-3, 7870.}, alpha[2] = {0.5, 0.5}, u = -5000.;
   double       e_k[2];
@@ -120,12 +117,7 @@ main()
   // speed floor (0.1 c0) and move it little; Relaxation = equilibrium
   // finds the common pressure (the expanded steel is a Gamma_0 = 2 gas
   // under its EOS, so it closes to about 2400 kg/m^3, not to rho0).
-  materials.eos[1]       = make_eos("set Model = Mie-Gruneisen\n"
-                                    "subsection Mie-Gruneisen\n"
-                                    "  set Minimum pressure = 0\n"
-                                    "  set Tension cutoff start = 1\n"
-                                    "  set Tension cutoff zero = 1\n"
-                                    "end\n");
+  materials.eos[1]       = make_eos(multimaterial_test::steel_without_tension);
   materials.energy_reset = physics::MaterialList::EnergyReset::isobaric;
   materials.set_energy_floors();
   for (const bool exact : {false, true})

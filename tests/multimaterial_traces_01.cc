@@ -49,17 +49,9 @@ int
 main()
 {
   physics::MaterialList materials;
-  materials.names                   = {"gas", "steel"};
-  materials.eos                     = {make_eos("set Model = ideal gas\n"
-                                                "subsection Ideal gas\n"
-                                                "  set Gamma = 1.6666666666666667\n"
-                                                "end\n"),
-                                       make_eos("set Model = Mie-Gruneisen\n"
-                                                "subsection Mie-Gruneisen\n"
-                                                "  set Minimum pressure = 0\n"
-                                                "  set Tension cutoff start = 1\n"
-                                                "  set Tension cutoff zero = 1\n"
-                                                "end\n")};
+  materials.names = {"gas", "steel"};
+  materials.eos   = {make_eos(multimaterial_test::monatomic_gas),
+                     make_eos(multimaterial_test::steel_without_tension)};
   materials.minimum_volume_fraction = 1e-12;
   materials.exact_relaxation        = true;
   materials.set_energy_floors();
