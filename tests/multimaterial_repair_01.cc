@@ -16,7 +16,13 @@
 //     internal energy);
 //  2. a trace present by volume with a negative mass: it becomes absent
 //     (a = alpha_min), its volume goes to the largest material, sum a = 1;
-//  3. a resolved material (steel at a = 1e-3) outside its admissible set:
+//  3. a resolved steel compressed above rho0 below its cold curve (the
+//     state the 2D impact stopped on at 0.30 ms: 2 % of a cell at 1.18
+//     rho0, e = -64 kJ/kg, with gas and expanded regolith at 5 km/s):
+//     expanded to the gas's pressure, the gas giving the volume and taking
+//     the work p dV: admissible, conserved components and masses bitwise,
+//     sum a_k and sum a_k rho_k e_k kept, rho0 < rho_steel < 9300 kg/m^3;
+//     and one that cannot be (steel at a = 1e-3 with e below e_min(rho0)):
 //     not repaired (false, the mean unchanged), left to the guard;
 //  4. a steel trace expanded to 10 kg/m^3 is held at rho0 / 2, its volume
 //     given back to the gas;
@@ -161,11 +167,60 @@ main()
          std::abs(a_sum - 1.) < 1e-15;
   }
 
-  // 3. A resolved material outside its admissible set.
+  // 3. A resolved, compressed steel below its cold curve: expanded.
+  {
+    const double a[3]   = {0.625219, 0.349701, 0.0250795};
+    const double rho[3] = {0.00131999, 0.749951, 9283.72};
+    const double e[3]   = {3e8, 3.67908e6, -63962.};
+    double       w[n_components], before[n_components];
+    make_state(a, rho, e, -5000., w);
+    std::copy(w, w + n_components, before);
+    const bool repaired = system.repair_mean(w);
+    bool       kept     = true;
+    for (const unsigned int c : {0u, 1u, 2u, 3u})
+      kept = kept && w[c] == before[c];
+    for (unsigned int m = 0; m < 3; ++m)
+      kept = kept && w[System::first_partial_density + m] ==
+                       before[System::first_partial_density + m];
+    const double a_change = std::abs(sum_of(w, System::first_volume_fraction) -
+                                     sum_of(before, System::first_volume_fraction));
+    const double energy_change =
+      std::abs(sum_of(w, System::first_partial_energy) -
+               sum_of(before, System::first_partial_energy)) /
+      std::abs(sum_of(before, System::first_partial_energy));
+    const double r_s = w[System::first_partial_density + 2] /
+                       w[System::first_volume_fraction + 2];
+    const double p_steel =
+      materials.eos[2]->pressure(r_s,
+                                 w[System::first_partial_energy + 2] /
+                                   w[System::first_partial_density + 2]);
+    const double p_gas =
+      materials.eos[0]->pressure(before[System::first_partial_density + 0] /
+                                   before[System::first_volume_fraction + 0],
+                                 before[System::first_partial_energy + 0] /
+                                   before[System::first_partial_density + 0]);
+    const double gap = std::abs(p_steel - p_gas) / p_gas;
+    std::cout << "3. resolved steel (a = 0.025) at 9284 kg/m^3 below e_min: "
+              << "admissible before " << system.is_admissible(before)
+              << ", repaired " << repaired << ", admissible after "
+              << system.is_admissible(w) << ", conserved components and "
+              << "masses kept: " << kept << ", steel at "
+              << std::setprecision(6) << r_s << std::setprecision(5)
+              << " kg/m^3, |p_steel - p_gas| / p_gas "
+              << (gap < 1e-6 ? "< 1e-6" : "too large") << ", |change of sum "
+              << "a| " << (a_change < 1e-15 ? "< 1e-15" : "too large")
+              << ", change of sum a_k rho_k e_k "
+              << (energy_change < 1e-12 ? "< 1e-12" : "too large") << '\n';
+    ok = ok && !system.is_admissible(before) && repaired &&
+         system.is_admissible(w) && kept &&
+         r_s > materials.eos[2]->reference_density() && r_s < 9283.72 &&
+         gap < 1e-6 && a_change < 1e-15 && energy_change < 1e-12;
+  }
+  //    One that expansion cannot help: below e_min at rho0 too.
   {
     const double a[3]   = {1. - 1e-3 - 1e-12, 1e-12, 1e-3};
     const double rho[3] = {1e-3, 2500., 7950.};
-    const double e[3]   = {e_gas, e_reg, -132.6e3};
+    const double e[3]   = {e_gas, e_reg, -200e3};
     double       w[n_components], before[n_components];
     make_state(a, rho, e, 0., w);
     std::copy(w, w + n_components, before);
@@ -173,7 +228,7 @@ main()
     bool       unchanged = true;
     for (unsigned int c = 0; c < n_components; ++c)
       unchanged = unchanged && w[c] == before[c];
-    std::cout << "3. resolved steel (a = 1e-3) below e_min: repaired "
+    std::cout << "   resolved steel (a = 1e-3) below e_min(rho0): repaired "
               << repaired << ", unchanged " << unchanged << '\n';
     ok = ok && !repaired && unchanged;
   }

@@ -232,11 +232,130 @@ namespace regolith::physics
 
 
 
+  namespace
+  {
+    // A condensed material compressed above rho0 with less energy than its
+    // cold curve holds there: the volume fraction and the partial density
+    // are transported by different terms, and their ratio, a spray's
+    // density, can rise without the work that would heat it (the 2D impact
+    // stopped at 0.30 ms on steel at 2 % of a cell at 1.18-1.27 rho0 with
+    // e = -64 kJ/kg, below its 0 K curve there; at rho0 that is steel at
+    // 157 K). It is expanded, along de = -p dv at the
+    // pressure of the largest other material, which gives the volume and
+    // takes the work, to where it is at that pressure (or 90 % of the way
+    // from rho0 to the densest admissible state if it cannot be): mass and
+    // every energy sum stay, only volume fractions move.
+    bool
+    expand_compressed_condensed(const MaterialList        &materials,
+                                const MultiMaterialLayout &layout,
+                                double                    *w_m)
+    {
+      const double a_present = materials.present_fraction();
+      const auto   energy_of = [&](const unsigned int j, const double *w) {
+        return material_state(materials, layout, j, w).internal_energy;
+      };
+      const auto admissible = [&](const double *w) {
+        for (unsigned int j = 0; j < layout.n_materials; ++j)
+          {
+            const double a_j = w[layout.volume_fraction(j)],
+                         m_j = w[layout.partial_density(j)];
+            if (a_j >= a_present &&
+                (!(m_j > 0.) ||
+                 !materials.eos[j]->is_admissible(m_j / a_j, energy_of(j, w))))
+              return false;
+          }
+        return true;
+      };
+      bool changed = false;
+      for (unsigned int m = 0; m < layout.n_materials; ++m)
+        {
+          const eos::EquationOfState &eos = *materials.eos[m];
+          const double                a_k = w_m[layout.volume_fraction(m)],
+                       m_k                = w_m[layout.partial_density(m)];
+          if (!eos.is_condensed() || !(a_k >= a_present) || !(m_k > 0.))
+            continue;
+          const double rho_k = m_k / a_k, rho0 = eos.reference_density(),
+                       e_k = energy_of(m, w_m);
+          if (!(rho_k > rho0) || !std::isfinite(e_k) ||
+              eos.is_admissible(rho_k, e_k))
+            continue;
+          // The donor: the largest other material, resolved and admissible.
+          unsigned int donor = m;
+          for (unsigned int j = 0; j < layout.n_materials; ++j)
+            if (j != m && w_m[layout.partial_density(j)] > 0. &&
+                (donor == m || w_m[layout.volume_fraction(j)] >
+                                 w_m[layout.volume_fraction(donor)]))
+              donor = j;
+          if (donor == m)
+            continue;
+          const double a_d = w_m[layout.volume_fraction(donor)],
+                       m_d = w_m[layout.partial_density(donor)];
+          if (!(a_d >= resolved_fraction_of(materials, donor)) ||
+              !materials.eos[donor]->is_admissible(m_d / a_d,
+                                                   energy_of(donor, w_m)))
+            continue;
+          const double p_ref =
+            std::max(materials.eos[donor]->pressure(m_d / a_d,
+                                                    energy_of(donor, w_m)),
+                     0.);
+          const auto e_at = [&](const double r) {
+            return e_k - p_ref * (1. / r - 1. / rho_k);
+          };
+          const auto inside = [&](const double r) {
+            const double e = e_at(r), e_min = eos.minimum_internal_energy(r);
+            return e > e_min + 1e-6 * std::abs(e_min) &&
+                   eos.is_admissible(r, e);
+          };
+          if (!inside(rho0))
+            continue;
+          // The densest admissible state, then the one at p_ref below it.
+          double lo = rho0, hi = rho_k;
+          for (unsigned int it = 0; it < 60; ++it)
+            {
+              const double mid        = 0.5 * (lo + hi);
+              (inside(mid) ? lo : hi) = mid;
+            }
+          const double top = rho0 + 0.9 * (lo - rho0);
+          double       r   = top;
+          if (eos.pressure(top, e_at(top)) > p_ref)
+            {
+              lo = rho0, hi = top;
+              for (unsigned int it = 0; it < 60; ++it)
+                {
+                  const double mid = 0.5 * (lo + hi);
+                  (eos.pressure(mid, e_at(mid)) > p_ref ? hi : lo) = mid;
+                }
+              r = hi;
+            }
+          const double da = m_k / r - a_k;
+          if (!(a_d - da >= resolved_fraction_of(materials, donor)))
+            continue;
+          std::array<double, 5 + 3 * 8> trial;
+          Assert(layout.n_components() <= trial.size(),
+                 dealii::ExcInternalError());
+          std::copy(w_m, w_m + layout.n_components(), trial.begin());
+          trial[layout.volume_fraction(m)] += da;
+          trial[layout.volume_fraction(donor)] -= da;
+          trial[layout.partial_energy(m)] -= p_ref * da;
+          trial[layout.partial_energy(donor)] += p_ref * da;
+          if (!admissible(trial.data()))
+            continue;
+          std::copy(trial.begin(), trial.begin() + layout.n_components(), w_m);
+          changed = true;
+        }
+      return changed;
+    }
+  } // namespace
+
+
+
   template <int dim, int n_materials_>
   bool
   MultiMaterialSystem<dim, n_materials_>::repair_mean(double *w_mean) const
   {
     const double a_present = present_fraction();
+    const bool   expanded =
+      expand_compressed_condensed(materials, {dim, n_materials}, w_mean);
     // Repaired if inadmissible: unresolved materials, and condensed ones
     // below 1 % of the cell (a resolved spray: steel at 1.1e-4 of a gas
     // cell, 99.9 % of its mass, at 2 rho0 below its cold curve stopped the
@@ -259,7 +378,7 @@ namespace regolith::physics
       }
     if (!candidate || !(w_mean[0] > 0.) ||
         !std::isfinite(internal_energy(w_mean)))
-      return false;
+      return expanded;
     double w[n_components];
     std::copy(w_mean, w_mean + n_components, w);
     std::array<bool, n_materials> broken{}, donor{};
@@ -272,7 +391,7 @@ namespace regolith::physics
                      m_k = w[first_partial_density + m];
         if (!std::isfinite(a_k) || !std::isfinite(m_k) ||
             !std::isfinite(w[first_partial_energy + m]))
-          return false;
+          return expanded;
         if (a_k > w[first_volume_fraction + largest])
           largest = m;
         // From half the presence fraction: a point can hold it present.
@@ -290,12 +409,12 @@ namespace regolith::physics
               }
           }
         else if (a_k >= a_repaired[m])
-          return false;
+          return expanded;
         else
           broken[m] = any = true;
       }
     if (!any || !(a_sum > 0.) || !(donor_mass > 0.) || !donor[largest])
-      return false;
+      return expanded;
     const double p_ref  = p_sum / a_sum;
     double       gained = 0.;
     for (unsigned int m = 0; m < n_materials; ++m)
@@ -333,7 +452,7 @@ namespace regolith::physics
           if (!std::isfinite(e_k) || !(e_k > e_min))
             e_k = e_min + 1e-6 * (std::abs(e_min) + 1.);
           if (!eos.is_admissible(rho_k, e_k))
-            return false;
+            return expanded;
           w[first_volume_fraction + largest] -= m_k / rho_k - a_k;
           a_k = m_k / rho_k;
           gained += m_k * e_k - energy;
@@ -347,13 +466,13 @@ namespace regolith::physics
     w[first_partial_energy + largest] += work;
     gained += work;
     if (!(w[first_volume_fraction + largest] >= a_resolved[largest]))
-      return false;
+      return expanded;
     for (unsigned int m = 0; m < n_materials; ++m)
       if (donor[m])
         w[first_partial_energy + m] -=
           gained * w[first_partial_density + m] / donor_mass;
     if (!is_admissible(w))
-      return false;
+      return expanded;
     std::copy(w, w + n_components, w_mean);
     return true;
   }
@@ -391,11 +510,16 @@ namespace regolith::physics
   MultiMaterialSystem<dim, n_materials_>::is_inside(const double *w,
                                                     const Margin &margin) const
   {
+    // Present from half the presence fraction: the limiter's bisection
+    // stops where a trace would become present with a polynomial's energy,
+    // and the limited polynomial, evaluated again by the guard, must not
+    // cross the guard's threshold by round-off (the 2D impact stopped at
+    // 0.29 ms on steel at a = 1e-8 at a point, the mean admissible).
     for (unsigned int m = 0; m < n_materials; ++m)
       {
         const double a_k = w[first_volume_fraction + m];
         const double m_k = w[first_partial_density + m];
-        if (!(a_k >= present_fraction()))
+        if (!(a_k >= 0.5 * present_fraction()))
           continue;
         if (!(m_k > 0.))
           return false;

@@ -366,8 +366,10 @@ namespace regolith::physics
     admissibility_margin(const double *w_mean) const;
 
     /**
-     * Every present material with a positive partial density, above e_min
-     * with the margin, and at a pressure not below the floor: a polynomial
+     * Every material from half the presence fraction (a margin against
+     * round-off for the guard, which checks from the presence fraction)
+     * with a positive partial density, above e_min with the margin, and
+     * at a pressure not below the floor: a polynomial
      * may not put a material under tension where the cell mean has none
      * (at a mixed point, the ratios a_k rho_k / a_k of two polynomials can
      * be far from both neighbours' densities; a stiffened gas then admits
