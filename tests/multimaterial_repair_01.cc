@@ -28,7 +28,13 @@
 //     given back to the gas;
 //  5. an admissible mean is left alone (false);
 //  6. a trace just below the presence fraction with an energy below its
-//     e_min (present at a point by round-off) is repaired too.
+//     e_min (present at a point by round-off) is repaired too;
+//  7. steel absent by volume (a = alpha_min) with 99.96 % of a gas cell's
+//     mass at 10.5 km/s (the 2D impact's stop at 0.24 ms: the gas, alone
+//     present, would take the mixture's internal energy, negative): given
+//     the volume of rho0 from the gas at its own energy, then admissible,
+//     conserved components and masses bitwise, sum a_k and sum a_k rho_k
+//     e_k kept.
 #include <regolith/physics/multimaterial_system.h>
 
 #include <cmath>
@@ -182,8 +188,9 @@ main()
     for (unsigned int m = 0; m < 3; ++m)
       kept = kept && w[System::first_partial_density + m] ==
                        before[System::first_partial_density + m];
-    const double a_change = std::abs(sum_of(w, System::first_volume_fraction) -
-                                     sum_of(before, System::first_volume_fraction));
+    const double a_change =
+      std::abs(sum_of(w, System::first_volume_fraction) -
+               sum_of(before, System::first_volume_fraction));
     const double energy_change =
       std::abs(sum_of(w, System::first_partial_energy) -
                sum_of(before, System::first_partial_energy)) /
@@ -297,6 +304,53 @@ main()
               << (e_s > materials.eos[2]->minimum_internal_energy(r_s)) << '\n';
     ok = ok && admissible && repaired &&
          e_s > materials.eos[2]->minimum_internal_energy(r_s);
+  }
+
+  // 7. A dense steel spray absent by volume.
+  {
+    double w[n_components] = {2.10719,
+                              -2.42721,
+                              -10539.7,
+                              2.63445e7,
+                              8.66107e-4,
+                              2.16804e-19,
+                              2.10632,
+                              20071.,
+                              8.15723e-15,
+                              -8857.86,
+                              1.,
+                              1e-12,
+                              1e-12};
+    double before[n_components];
+    std::copy(w, w + n_components, before);
+    const bool admissible = system.is_admissible(w);
+    const bool repaired   = system.repair_mean(w);
+    bool       kept       = true;
+    for (const unsigned int c : {0u, 1u, 2u, 3u})
+      kept = kept && w[c] == before[c];
+    for (unsigned int m = 0; m < 3; ++m)
+      kept = kept && w[System::first_partial_density + m] ==
+                       before[System::first_partial_density + m];
+    const double a_change =
+      std::abs(sum_of(w, System::first_volume_fraction) -
+               sum_of(before, System::first_volume_fraction));
+    const double energy_change =
+      std::abs(sum_of(w, System::first_partial_energy) -
+               sum_of(before, System::first_partial_energy)) /
+      std::abs(sum_of(before, System::first_partial_energy));
+    const double r_s = w[System::first_partial_density + 2] /
+                       w[System::first_volume_fraction + 2];
+    std::cout << "7. steel at a = 1e-12 with 99.96 % of the mass: admissible "
+              << admissible << ", repaired " << repaired
+              << ", admissible after " << system.is_admissible(w)
+              << ", conserved components and masses kept: " << kept
+              << ", steel at " << r_s << " kg/m^3, |change of sum a| "
+              << (a_change < 1e-15 ? "< 1e-15" : "too large")
+              << ", change of sum a_k rho_k e_k "
+              << (energy_change < 1e-12 ? "< 1e-12" : "too large") << '\n';
+    ok = ok && !admissible && repaired && system.is_admissible(w) && kept &&
+         std::abs(r_s - materials.eos[2]->reference_density()) < 1e-9 * r_s &&
+         a_change < 1e-15 && energy_change < 1e-12;
   }
 
   std::cout << (ok ? "OK" : "FAILED") << '\n';

@@ -345,6 +345,64 @@ namespace regolith::physics
         }
       return changed;
     }
+
+    // A condensed material absent by volume (a_k below half the presence
+    // fraction) whose mass would put it above its trace density range: a
+    // spray carried into a cell whose volume fraction stayed at the floor
+    // (the 2D impact stopped at 0.24 ms on steel at a = 1e-10 with 99.96 %
+    // of a gas cell's mass, 2e10 kg/m^3: the gas, alone present, took the
+    // mixture's internal energy, a small difference of the steel's kinetic
+    // energy, and was negative). It is given the volume of the top of that
+    // range, or of rho0 if its energy is below the cold curve there, at its
+    // own specific energy, from the largest material, which takes the work
+    // p dV at its own pressure: masses and the energies' sum stay.
+    bool
+    give_volume_to_dense_sprays(const MaterialList        &materials,
+                                const MultiMaterialLayout &layout,
+                                double                    *w)
+    {
+      bool changed = false;
+      if (layout.n_materials < 2)
+        return changed;
+      for (unsigned int m = 0; m < layout.n_materials; ++m)
+        {
+          const eos::EquationOfState &eos = *materials.eos[m];
+          const double                a_k = w[layout.volume_fraction(m)],
+                       m_k                = w[layout.partial_density(m)];
+          double lo, hi;
+          materials.trace_density_range(m, lo, hi);
+          if (!eos.is_condensed() ||
+              !(a_k < 0.5 * materials.present_fraction()) || !(m_k > 0.) ||
+              !(m_k > hi * a_k))
+            continue;
+          unsigned int largest = m == 0 ? 1 : 0;
+          for (unsigned int j = 0; j < layout.n_materials; ++j)
+            if (j != m && w[layout.volume_fraction(j)] >
+                            w[layout.volume_fraction(largest)])
+              largest = j;
+          const double a_l = w[layout.volume_fraction(largest)],
+                       m_l = w[layout.partial_density(largest)];
+          const double e_k = w[layout.partial_energy(m)] / m_k;
+          double       rho = hi;
+          if (!eos.is_admissible(rho, e_k))
+            rho = eos.reference_density();
+          const double da = m_k / rho - a_k;
+          if (!(m_l > 0.) || !eos.is_admissible(rho, e_k) ||
+              !(a_l - da >= resolved_fraction_of(materials, largest)))
+            continue;
+          const double e_l = w[layout.partial_energy(largest)] / m_l;
+          const double p_l =
+            std::max(materials.eos[largest]->pressure(m_l / a_l, e_l), 0.);
+          if (!std::isfinite(p_l))
+            continue;
+          w[layout.volume_fraction(m)] += da;
+          w[layout.volume_fraction(largest)] -= da;
+          w[layout.partial_energy(m)] -= p_l * da;
+          w[layout.partial_energy(largest)] += p_l * da;
+          changed = true;
+        }
+      return changed;
+    }
   } // namespace
 
 
@@ -354,8 +412,11 @@ namespace regolith::physics
   MultiMaterialSystem<dim, n_materials_>::repair_mean(double *w_mean) const
   {
     const double a_present = present_fraction();
-    const bool   expanded =
-      expand_compressed_condensed(materials, {dim, n_materials}, w_mean);
+    const bool   given =
+      give_volume_to_dense_sprays(materials, {dim, n_materials}, w_mean);
+    const bool expanded =
+      expand_compressed_condensed(materials, {dim, n_materials}, w_mean) ||
+      given;
     // Repaired if inadmissible: unresolved materials, and condensed ones
     // below 1 % of the cell (a resolved spray: steel at 1.1e-4 of a gas
     // cell, 99.9 % of its mass, at 2 rho0 below its cold curve stopped the
