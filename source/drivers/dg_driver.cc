@@ -763,9 +763,10 @@ namespace regolith::drivers
       }
     if (result.n_repaired_means > 0)
       log.message(std::to_string(result.n_repaired_means) +
-                  " cell mean(s) held a trace material outside its EOS's "
-                  "admissible set and were repaired (doc/multimaterial.md, "
-                  "trace materials).");
+                  " cell mean(s) held a material outside its EOS's "
+                  "admissible set (a trace, a spray without volume, an "
+                  "over-compressed solid) and were repaired "
+                  "(doc/multimaterial.md, \"Repairing a cell mean\").");
     if (!run_settings.quiet)
       log.message("Results in " + directory + "/");
     if (run_settings.wants("statistics"))
