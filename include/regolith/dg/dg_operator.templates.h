@@ -364,7 +364,7 @@ namespace regolith::dg
     PositivityPoints<dim, k>                positivity_points;
     mutable dealii::AlignedVector<Number>   point_values;
     mutable typename System::Thermodynamics point_thermo;
-    mutable dealii::AlignedVector<Number>   point_p, point_c;
+    mutable dealii::AlignedVector<Number>   point_p, point_c, point_admissible;
     mutable dealii::AlignedVector<dealii::Tensor<1, dim, Number>> point_u;
 
     // Limiter data (dg_limiter.templates.h): the inverse Vandermonde matrix
@@ -479,7 +479,7 @@ namespace regolith::dg
     constexpr unsigned int n_p = PositivityPoints<dim, k>::n_points;
     point_values.resize(n_components * n_p);
     point_thermo.resize(n_p);
-    for (auto *v : {&point_p, &point_c})
+    for (auto *v : {&point_p, &point_c, &point_admissible})
       v->resize(n_p);
     point_u.resize(n_p);
     system.reserve(std::max(n_q_max, n_p));
@@ -1041,6 +1041,10 @@ namespace regolith::dg
                                          point_thermo,
                                          point_p.data(),
                                          point_c.data());
+        system.admissible_points(n_p,
+                                 state,
+                                 point_thermo,
+                                 point_admissible.data());
 
         // Inverse Jacobian of the (affine) cell; the rate per direction d is
         // |(J^{-1} u)_d| + c |row_d(J^{-1})|.
@@ -1075,16 +1079,16 @@ namespace regolith::dg
                     fastest_c[0] = point_c[q][v];
                     fastest_c[1] = point_u[q].norm()[v];
                   }
-                max_rate             = std::max(max_rate, rate[v]);
-                const double density = point_thermo.rho[q][v];
-                const double energy  = point_thermo.e[q][v];
-                double       w[n_components];
-                for (unsigned int c = 0; c < n_components; ++c)
-                  w[c] = values[c * n_p + q][v];
-                const bool good = system.is_admissible(w, density, energy) &&
-                                  std::isfinite(rate[v]);
+                max_rate = std::max(max_rate, rate[v]);
+                const bool good =
+                  point_admissible[q][v] == 1. && std::isfinite(rate[v]);
                 if (!good && report.admissible)
                   {
+                    const double density = point_thermo.rho[q][v];
+                    const double energy  = point_thermo.e[q][v];
+                    double       w[n_components];
+                    for (unsigned int c = 0; c < n_components; ++c)
+                      w[c] = values[c * n_p + q][v];
                     report.state.assign(w, w + n_components);
                     report.admissible      = false;
                     report.position        = point_location(cell, v, q);
@@ -1189,6 +1193,10 @@ namespace regolith::dg
   double
   DGOperator<dim, k, System>::take_removed_energy() const
   {
+    // Only a system with a relaxation removes energy: no reduction per
+    // stage for the others.
+    if constexpr (!System::has_relaxation)
+      return 0.;
     const double total = dealii::Utilities::MPI::sum(
       removed_energy,
       matrix_free.get_dof_handler().get_communicator());

@@ -207,6 +207,26 @@ namespace regolith::physics
       return eos->pressure(w[0], internal_energy(w));
     }
 
+    /// 1 in the lanes of each of the @p n points of the last closure()
+    /// that are admissible, else 0: is_admissible() for all lanes at once
+    /// (one EOS call per batch; the guard's test at every step).
+    template <typename Values>
+    void
+    admissible_points(const unsigned int n,
+                      const Values &,
+                      const PointThermodynamics &thermo,
+                      Number                    *mask) const
+    {
+      eos->minimum_internal_energy(n, thermo.rho.data(), mask);
+      for (unsigned int q = 0; q < n; ++q)
+        for (unsigned int v = 0; v < Number::size(); ++v)
+          {
+            const double rho = thermo.rho[q][v], e = thermo.e[q][v];
+            mask[q][v] =
+              rho > 0. && std::isfinite(e) && e > mask[q][v] ? 1. : 0.;
+          }
+    }
+
     /// Whether the state @p w, with density @p rho and specific internal
     /// energy @p e from its closure, is inside the EOS's admissible set.
     bool

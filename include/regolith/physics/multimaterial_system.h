@@ -329,6 +329,55 @@ namespace regolith::physics
     }
 
     /**
+     * 1 in the lanes of each of the @p n points @p w of the last closure()
+     * (@p thermo) that are admissible, else 0: is_admissible() for all
+     * lanes at once, one EOS call per material and batch (the guard's test
+     * at every step).
+     */
+    template <typename Values>
+    void
+    admissible_points(const unsigned int    n,
+                      const Values         &w,
+                      const Thermodynamics &thermo,
+                      Number               *mask) const
+    {
+      for (unsigned int q = 0; q < n; ++q)
+        {
+          const StateTensor w_q = w(q);
+          const Number      e   = specific_internal_energy<dim>(w_q);
+          for (unsigned int v = 0; v < n_simd_lanes; ++v)
+            {
+              bool good = w_q[0][v] > 0. && std::isfinite(e[v]);
+              for (unsigned int m = 0; m < n_materials; ++m)
+                good = good &&
+                       std::isfinite(w_q[first_volume_fraction + m][v]) &&
+                       std::isfinite(w_q[first_partial_density + m][v]) &&
+                       std::isfinite(w_q[first_partial_energy + m][v]);
+              mask[q][v] = good ? 1. : 0.;
+            }
+        }
+      for (unsigned int m = 0; m < n_materials; ++m)
+        {
+          materials.eos[m]->minimum_internal_energy(n,
+                                                    thermo.rho_k[m].data(),
+                                                    e_roundtrip.data());
+          for (unsigned int q = 0; q < n; ++q)
+            {
+              const StateTensor w_q = w(q);
+              for (unsigned int v = 0; v < n_simd_lanes; ++v)
+                if (thermo.present[m][q][v] == 1.)
+                  {
+                    const double e_k = thermo.e_k[m][q][v];
+                    if (!(w_q[first_partial_density + m][v] > 0.) ||
+                        !(thermo.rho_k[m][q][v] > 0.) || !std::isfinite(e_k) ||
+                        !(e_k > e_roundtrip[q][v]))
+                      mask[q][v] = 0.;
+                  }
+            }
+        }
+    }
+
+    /**
      * Repairs a cell mean in which an unresolved material (from half the
      * presence fraction, since a point of the polynomial can hold it
      * present by round-off, to MaterialList::resolved_fraction()) is
