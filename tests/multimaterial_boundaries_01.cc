@@ -33,22 +33,6 @@ namespace
   };
 
   std::string
-  material(const unsigned int index,
-           const std::string &name,
-           const std::string &region,
-           const std::string &eos,
-           const std::string &density,
-           const Case        &c)
-  {
-    return "  subsection Material " + std::to_string(index) +
-           "\n    set Name = " + name + "\n    set Region = " + region +
-           "\n    subsection Equation of state\n" + eos +
-           "    end\n    subsection Initial state\n      set Density = " +
-           density + "\n      set Velocity = " + c.velocity +
-           "\n      set Pressure = 1\n    end\n  end\n";
-  }
-
-  std::string
   prm_text(const Case &c, const unsigned int degree)
   {
     const std::string geometry =
@@ -85,8 +69,21 @@ namespace
            probe +
            "  end\nend\n"
            "subsection Multi-material\n  set Number of materials = 2\n" +
-           material(1, "air", "1", "      set Model = ideal gas\n", "1", c) +
-           material(2, "helium", helium_region, helium, "0.138", c) + "end\n";
+           multimaterial_test::material_section(1,
+                                                "air",
+                                                "1",
+                                                "      set Model = ideal gas\n",
+                                                "1",
+                                                c.velocity,
+                                                "1") +
+           multimaterial_test::material_section(2,
+                                                "helium",
+                                                helium_region,
+                                                helium,
+                                                "0.138",
+                                                c.velocity,
+                                                "1") +
+           "end\n";
   }
 } // namespace
 

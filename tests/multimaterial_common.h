@@ -82,6 +82,25 @@ namespace multimaterial_test
     return status;
   }
 
+  /// The prm text of subsection Multi-material/Material @p index: @p eos
+  /// is the text inside its Equation of state subsection.
+  inline std::string
+  material_section(const unsigned int index,
+                   const std::string &name,
+                   const std::string &region,
+                   const std::string &eos,
+                   const std::string &density,
+                   const std::string &velocity,
+                   const std::string &pressure)
+  {
+    return "  subsection Material " + std::to_string(index) +
+           "\n    set Name = " + name + "\n    set Region = " + region +
+           "\n    subsection Equation of state\n" + eos +
+           "    end\n    subsection Initial state\n      set Density = " +
+           density + "\n      set Velocity = " + velocity +
+           "\n      set Pressure = " + pressure + "\n    end\n  end\n";
+  }
+
   /// An equation of state from the text of its prm section.
   inline std::shared_ptr<const regolith::eos::EquationOfState>
   make_eos(const std::string &text)

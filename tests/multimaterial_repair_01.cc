@@ -76,6 +76,19 @@ namespace
     w[3] = internal + 0.5 * mass * u * u;
   }
 
+  /// rho, rho u, rho E and every partial density bitwise as @p before.
+  bool
+  conserved_kept(const double *w, const double *before)
+  {
+    bool kept = true;
+    for (const unsigned int c : {0u, 1u, 2u, 3u})
+      kept = kept && w[c] == before[c];
+    for (unsigned int m = 0; m < 3; ++m)
+      kept = kept && w[System::first_partial_density + m] ==
+                       before[System::first_partial_density + m];
+    return kept;
+  }
+
   double
   sum_of(const double *w, const unsigned int first)
   {
@@ -118,13 +131,8 @@ main()
               << "e_min = " << e_min / 1e3
               << " kJ/kg, admissible before: " << system.is_admissible(w)
               << '\n';
-    const bool repaired = system.repair_mean(w);
-    bool       kept     = true;
-    for (const unsigned int c : {0u, 1u, 2u, 3u})
-      kept = kept && w[c] == before[c];
-    for (unsigned int m = 0; m < 3; ++m)
-      kept = kept && w[System::first_partial_density + m] ==
-                       before[System::first_partial_density + m];
+    const bool   repaired = system.repair_mean(w);
+    const bool   kept     = conserved_kept(w, before);
     const double internal = before[3] - 0.5 * before[2] * before[2] / before[0];
     const double energy_change =
       std::abs(sum_of(w, System::first_partial_energy) -
@@ -181,13 +189,8 @@ main()
     double       w[n_components], before[n_components];
     make_state(a, rho, e, -5000., w);
     std::copy(w, w + n_components, before);
-    const bool repaired = system.repair_mean(w);
-    bool       kept     = true;
-    for (const unsigned int c : {0u, 1u, 2u, 3u})
-      kept = kept && w[c] == before[c];
-    for (unsigned int m = 0; m < 3; ++m)
-      kept = kept && w[System::first_partial_density + m] ==
-                       before[System::first_partial_density + m];
+    const bool   repaired = system.repair_mean(w);
+    const bool   kept     = conserved_kept(w, before);
     const double a_change =
       std::abs(sum_of(w, System::first_volume_fraction) -
                sum_of(before, System::first_volume_fraction));
@@ -323,14 +326,9 @@ main()
                               1e-12};
     double before[n_components];
     std::copy(w, w + n_components, before);
-    const bool admissible = system.is_admissible(w);
-    const bool repaired   = system.repair_mean(w);
-    bool       kept       = true;
-    for (const unsigned int c : {0u, 1u, 2u, 3u})
-      kept = kept && w[c] == before[c];
-    for (unsigned int m = 0; m < 3; ++m)
-      kept = kept && w[System::first_partial_density + m] ==
-                       before[System::first_partial_density + m];
+    const bool   admissible = system.is_admissible(w);
+    const bool   repaired   = system.repair_mean(w);
+    const bool   kept       = conserved_kept(w, before);
     const double a_change =
       std::abs(sum_of(w, System::first_volume_fraction) -
                sum_of(before, System::first_volume_fraction));

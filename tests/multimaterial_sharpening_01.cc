@@ -37,22 +37,6 @@ namespace
   };
 
   std::string
-  material(const unsigned int index,
-           const std::string &name,
-           const std::string &region,
-           const std::string &eos,
-           const std::string &density,
-           const Case        &c)
-  {
-    return "  subsection Material " + std::to_string(index) +
-           "\n    set Name = " + name + "\n    set Region = " + region +
-           "\n    subsection Equation of state\n" + eos +
-           "    end\n    subsection Initial state\n      set Density = " +
-           density + "\n      set Velocity = " + c.velocity +
-           "\n      set Pressure = " + c.pressure + "\n    end\n  end\n";
-  }
-
-  std::string
   prm_text(const Case &c, const unsigned int degree, const bool sharpening)
   {
     return "set Dimension = 1\n"
@@ -76,8 +60,20 @@ namespace
            "subsection Multi-material\n  set Number of materials = 2\n"
            "  set Interface sharpening = " +
            std::string(sharpening ? "THINC" : "none") + "\n" +
-           material(1, "outer", "1", c.eos_1, c.rho_1, c) +
-           material(2, "slab", "0.3 - abs(x - 0.51)", c.eos_2, c.rho_2, c) +
+           multimaterial_test::material_section(1,
+                                                "outer",
+                                                "1",
+                                                c.eos_1,
+                                                c.rho_1,
+                                                c.velocity,
+                                                c.pressure) +
+           multimaterial_test::material_section(2,
+                                                "slab",
+                                                "0.3 - abs(x - 0.51)",
+                                                c.eos_2,
+                                                c.rho_2,
+                                                c.velocity,
+                                                c.pressure) +
            "end\n";
   }
 } // namespace
