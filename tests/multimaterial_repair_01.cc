@@ -89,6 +89,18 @@ namespace
     return kept;
   }
 
+  /// Material @p m's pressure from its own density and energy in @p w.
+  double
+  pressure_of(const physics::MaterialList &materials,
+              const unsigned int           m,
+              const double                *w)
+  {
+    return materials.eos[m]->pressure(w[System::first_partial_density + m] /
+                                        w[System::first_volume_fraction + m],
+                                      w[System::first_partial_energy + m] /
+                                        w[System::first_partial_density + m]);
+  }
+
   double
   sum_of(const double *w, const unsigned int first)
   {
@@ -138,18 +150,9 @@ main()
       std::abs(sum_of(w, System::first_partial_energy) -
                sum_of(before, System::first_partial_energy)) /
       internal;
-    const double r_s = w[System::first_partial_density + 2] /
-                       w[System::first_volume_fraction + 2];
-    const double p_steel =
-      materials.eos[2]->pressure(r_s,
-                                 w[System::first_partial_energy + 2] /
-                                   w[System::first_partial_density + 2]);
-    const double p_gas =
-      materials.eos[0]->pressure(before[System::first_partial_density + 0] /
-                                   before[System::first_volume_fraction + 0],
-                                 before[System::first_partial_energy + 0] /
-                                   before[System::first_partial_density + 0]);
-    const double gap = std::abs(p_steel - p_gas) / p_gas;
+    const double p_steel = pressure_of(materials, 2, w);
+    const double p_gas   = pressure_of(materials, 0, before);
+    const double gap     = std::abs(p_steel - p_gas) / p_gas;
     std::cout << "   repaired: " << repaired
               << ", admissible after: " << system.is_admissible(w)
               << ", conserved components and masses kept: " << kept
@@ -200,16 +203,9 @@ main()
       std::abs(sum_of(before, System::first_partial_energy));
     const double r_s = w[System::first_partial_density + 2] /
                        w[System::first_volume_fraction + 2];
-    const double p_steel =
-      materials.eos[2]->pressure(r_s,
-                                 w[System::first_partial_energy + 2] /
-                                   w[System::first_partial_density + 2]);
-    const double p_gas =
-      materials.eos[0]->pressure(before[System::first_partial_density + 0] /
-                                   before[System::first_volume_fraction + 0],
-                                 before[System::first_partial_energy + 0] /
-                                   before[System::first_partial_density + 0]);
-    const double gap = std::abs(p_steel - p_gas) / p_gas;
+    const double p_steel = pressure_of(materials, 2, w);
+    const double p_gas   = pressure_of(materials, 0, before);
+    const double gap     = std::abs(p_steel - p_gas) / p_gas;
     std::cout << "3. resolved steel (a = 0.025) at 9284 kg/m^3 below e_min: "
               << "admissible before " << system.is_admissible(before)
               << ", repaired " << repaired << ", admissible after "

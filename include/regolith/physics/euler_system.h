@@ -227,14 +227,6 @@ namespace regolith::physics
           }
     }
 
-    /// Whether the state @p w, with density @p rho and specific internal
-    /// energy @p e from its closure, is inside the EOS's admissible set.
-    bool
-    is_admissible(const double *, const double rho, const double e) const
-    {
-      return eos->is_admissible(rho, e);
-    }
-
     bool
     is_admissible(const double *w) const
     {

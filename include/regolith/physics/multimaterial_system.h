@@ -322,12 +322,6 @@ namespace regolith::physics
     bool
     is_admissible(const double *w) const;
 
-    bool
-    is_admissible(const double *w, double, double) const
-    {
-      return is_admissible(w);
-    }
-
     /**
      * 1 in the lanes of each of the @p n points @p w of the last closure()
      * (@p thermo) that are admissible, else 0: is_admissible() for all
