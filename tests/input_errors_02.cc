@@ -351,6 +351,77 @@ end
                      "subsection Initial conditions\n  set Type = isentropic "
                      "vortex\nend\nsubsection Discretization"));
 
+    // Solids (doc/solids.md), on a 1D aluminium bar with strength.
+    const std::string solid_1d = R"(set Dimension = 1
+subsection Geometry
+  subsection Box
+    set Subdivisions = 16
+  end
+end
+subsection Boundary conditions
+  set Types = 0: reflective wall, 1: outflow
+end
+subsection Discretization
+  set Polynomial degree = 1
+  set Numerical flux    = local Lax-Friedrichs
+end
+subsection Time stepping
+  set End time = 1e-6
+end
+subsection Output
+  set Output directory = out
+  set Screen output = quiet
+end
+subsection Multi-material
+  set Number of materials = 1
+  subsection Material 1
+    set Name = aluminium
+    subsection Equation of state
+      set Model = Mie-Gruneisen
+    end
+    subsection Constitutive model
+      set Model = von Mises
+    end
+    subsection Initial state
+      set Density  = 7830
+      set Velocity = -100
+      set Pressure = 0
+    end
+  end
+end
+)";
+    const std::string model    = "Multi-material/Material 1/Constitutive model";
+    bad_set("von Mises on an ideal gas",
+            "Multi-material/Material 1/Equation of state/Model=ideal gas",
+            model + "/Model",
+            1,
+            solid_1d);
+    bad_set("shear modulus 0",
+            model + "/Von Mises/Shear modulus=0",
+            model + "/Von Mises/Shear modulus",
+            1,
+            solid_1d);
+    bad_set("negative yield strength",
+            model + "/Von Mises/Yield strength=-1",
+            "Yield strength",
+            1,
+            solid_1d);
+    bad_set("P-alpha in the DG solver",
+            model + "/Model=P-alpha",
+            model + "/Model",
+            1,
+            solid_1d);
+    bad_set("HLLC with a solid",
+            "Discretization/Numerical flux=HLLC",
+            "Discretization/Numerical flux",
+            1,
+            solid_1d);
+    bad_set("a solid at degree 3",
+            "Discretization/Polynomial degree=3",
+            "Discretization/Polynomial degree",
+            2,
+            solid_1d);
+
     // Resumes (after a valid run that leaves a checkpoint in out/).
     const std::vector<std::string> checkpointed = {
       set,

@@ -55,6 +55,75 @@ namespace regolith::dg
             std::to_string(REGOLITH_MAX_MULTIMATERIAL_DEGREE));
         }
     }
+
+    // Whether CMakeLists.txt's REGOLITH_SOLID_SYSTEMS holds (dim, n).
+    constexpr bool
+    solid_system_compiled(const int dim, const int n)
+    {
+      const bool table[3][3] = {
+#ifdef REGOLITH_SOLID_1D_M1
+        {true,
+#else
+        {false,
+#endif
+#ifdef REGOLITH_SOLID_1D_M2
+         true,
+#else
+         false,
+#endif
+#ifdef REGOLITH_SOLID_1D_M3
+         true},
+#else
+         false},
+#endif
+#ifdef REGOLITH_SOLID_2D_M1
+        {true,
+#else
+        {false,
+#endif
+#ifdef REGOLITH_SOLID_2D_M2
+         true,
+#else
+         false,
+#endif
+#ifdef REGOLITH_SOLID_2D_M3
+         true},
+#else
+         false},
+#endif
+        {false, false, false}};
+      return dim <= 3 && n >= 1 && n <= 3 && table[dim - 1][n - 1];
+    }
+
+
+    // The compiled solid operators (materials with strength).
+    template <int dim, int degree, int n_materials>
+    std::unique_ptr<DGOperatorBase<dim>>
+    create_solid(const unsigned int           requested,
+                 const OperatorSettings<dim> &settings)
+    {
+      if constexpr (solid_system_compiled(dim, n_materials) &&
+                    degree <= REGOLITH_MAX_SOLID_DEGREE)
+        if (requested == degree && settings.materials.size() == n_materials)
+          return make_solid_operator<dim, degree, n_materials>(settings);
+      if constexpr (n_materials < 3)
+        return create_solid<dim, degree, n_materials + 1>(requested, settings);
+      else if constexpr (degree < REGOLITH_MAX_SOLID_DEGREE)
+        return create_solid<dim, degree + 1, 1>(requested, settings);
+      std::string compiled;
+      for (int d = 1; d <= 3; ++d)
+        for (int n = 1; n <= 3; ++n)
+          if (solid_system_compiled(d, n))
+            compiled += (compiled.empty() ? "" : ", ") + std::to_string(d) +
+                        "D with " + std::to_string(n);
+      throw InputError(
+        "Parameter <Discretization/Polynomial degree>: solids (a material "
+        "with strength) are compiled for degrees 1 to " +
+        std::to_string(REGOLITH_MAX_SOLID_DEGREE) + " and for " + compiled +
+        " materials; asked: " + std::to_string(dim) + "D, " +
+        std::to_string(settings.materials.size()) + " materials, degree " +
+        std::to_string(requested));
+    }
   } // namespace
 
 
@@ -63,6 +132,8 @@ namespace regolith::dg
   create_dg_operator(const unsigned int           degree,
                      const OperatorSettings<dim> &settings)
   {
+    if (settings.materials.has_strength())
+      return create_solid<dim, 1, 1>(degree, settings);
     if (settings.materials.size() > 0)
       return create_multimaterial<dim, 1, 1>(degree, settings);
     return create_for_degree<dim, 0>(degree, settings);

@@ -43,15 +43,22 @@ namespace regolith::physics::detail
   resolved_fraction_of(const MaterialList &materials, unsigned int m);
 } // namespace regolith::physics::detail
 
-/// Calls @p MACRO(dim, n) for every compiled dimension and number of
-/// materials (the explicit instantiations of the system's sources).
+/// Calls @p MACRO(dim, n, strength) for every compiled dimension, number
+/// of materials and strength (the explicit instantiations of the system's
+/// sources): every fluid system, and the systems with strength of
+/// CMakeLists.txt's REGOLITH_SOLID_SYSTEMS.
 #define REGOLITH_FOR_EACH_MULTIMATERIAL_SYSTEM(MACRO) \
-  MACRO(1, 1)                                         \
-  MACRO(1, 2)                                         \
-  MACRO(1, 3)                                         \
-  MACRO(2, 1)                                         \
-  MACRO(2, 2)                                         \
-  MACRO(2, 3)                                         \
-  MACRO(3, 1)                                         \
-  MACRO(3, 2)                                         \
-  MACRO(3, 3)
+  MACRO(1, 1, false)                                  \
+  MACRO(1, 2, false)                                  \
+  MACRO(1, 3, false)                                  \
+  MACRO(2, 1, false)                                  \
+  MACRO(2, 2, false)                                  \
+  MACRO(2, 3, false)                                  \
+  MACRO(3, 1, false)                                  \
+  MACRO(3, 2, false)                                  \
+  MACRO(3, 3, false)                                  \
+  MACRO(1, 1, true)                                   \
+  MACRO(1, 2, true)                                   \
+  MACRO(2, 1, true)                                   \
+  MACRO(2, 2, true)                                   \
+  MACRO(2, 3, true)

@@ -12,6 +12,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "multimaterial_internal.h"
 
@@ -180,10 +182,10 @@ namespace regolith::physics
   } // namespace
 
 
-  template <int dim, int n_materials_>
+  template <int dim, int n_materials_, bool strength_>
   void
-  MultiMaterialSystem<dim, n_materials_>::relax(const unsigned int n,
-                                                StateTensor       *w) const
+  MultiMaterialSystem<dim, n_materials_, strength_>::relax(const unsigned int n,
+                                                           StateTensor *w) const
   {
     Thermodynamics &t = relax_thermo;
     t.resize(n);
@@ -450,9 +452,10 @@ namespace regolith::physics
       }
     for (unsigned int q = 0; q < n; ++q)
       {
-        const auto   u = velocity<dim>(w[q]);
-        const Number rho_e =
-          w[q][State::energy] - Number(0.5) * (u * u) * w[q][State::density];
+        const auto   u     = velocity<dim>(w[q]);
+        const Number rho_e = w[q][State::energy] -
+                             Number(0.5) * (u * u) * w[q][State::density] -
+                             stored_energy(w[q]);
         Number sum = Number(), weights = Number(), floor = Number();
         for (unsigned int m = 0; m < n_materials; ++m)
           {
@@ -606,6 +609,9 @@ namespace regolith::physics
               }
       }
 
+    if constexpr (strength_)
+      return_to_yield(n, w);
+
     for (unsigned int q = 0; q < n; ++q)
       for (unsigned int v = 0; v < n_simd_lanes; ++v)
         {
@@ -620,9 +626,103 @@ namespace regolith::physics
   }
 
 
-#define REGOLITH_INSTANTIATE(dim, n)                             \
-  template void MultiMaterialSystem<dim, n>::relax(unsigned int, \
-                                                   StateTensor *) const;
+  template <int dim, int n_materials_, bool strength_>
+  void
+  MultiMaterialSystem<dim, n_materials_, strength_>::return_to_yield(
+    const unsigned int n,
+    StateTensor       *w) const
+  {
+    // One batched call of the material's constitutive model per material
+    // (the code of the material-point driver) with a zero step: the model
+    // restores det B'e = 1 and returns B'e to its yield surface; the
+    // stored energy that releases is dissipated into the material's energy
+    // (doc/solids.md). Scratch sized once per thread.
+    static thread_local std::vector<material::PointState>    states;
+    static thread_local std::vector<material::PointResponse> responses;
+    static thread_local std::vector<material::Kinematics>    kinematics;
+    static thread_local std::vector<double>                  rho, e, W;
+    static thread_local std::vector<std::pair<unsigned int, unsigned int>>
+                 where;
+    const size_t capacity = std::size_t(n) * n_simd_lanes;
+    if (states.size() < capacity)
+      {
+        states.resize(capacity);
+        responses.resize(capacity);
+        kinematics.resize(capacity);
+        rho.resize(capacity);
+        e.resize(capacity);
+        W.resize(capacity);
+        where.resize(capacity);
+      }
+    for (unsigned int m = 0; m < n_materials; ++m)
+      {
+        const unsigned int h          = first_history + m * n_history;
+        const double       G          = materials.shear_modulus(m);
+        const double       a_resolved = resolved_fraction_of(materials, m);
+        unsigned int       count      = 0;
+        for (unsigned int q = 0; q < n; ++q)
+          for (unsigned int v = 0; v < n_simd_lanes; ++v)
+            {
+              const double a_k   = w[q][first_volume_fraction + m][v];
+              const double mass  = w[q][first_partial_density + m][v];
+              const bool   solid = G > 0. && a_k >= a_resolved && mass > 0.;
+              if (!solid)
+                {
+                  // A fluid, or a solid unresolved here: stress-free
+                  // (B'e = I per mass), its plastic strain kept.
+                  for (unsigned int j = 0; j < n_distortion; ++j)
+                    w[q][h + j][v] = distortion_row(j) == distortion_column(j) ?
+                                       std::max(mass, 0.) :
+                                       0.;
+                  continue;
+                }
+              material::PointState         &state = states[count];
+              dealii::SymmetricTensor<2, 3> B;
+              for (unsigned int j = 0; j < n_distortion; ++j)
+                B[distortion_row(j)][distortion_column(j)] =
+                  w[q][h + j][v] / mass;
+              state.distortion     = B;
+              state.plastic_strain = w[q][h + n_distortion][v] / mass;
+              rho[count]           = mass / a_k;
+              W[count]             = 0.5 * G * (dealii::trace(B) - 3.);
+              e[count]             = w[q][first_partial_energy + m][v] / mass +
+                         W[count] / rho[count];
+              state.density         = rho[count];
+              state.internal_energy = e[count];
+              where[count]          = {q, v};
+              ++count;
+            }
+        if (count == 0)
+          continue;
+        materials.solids[m]->constitutive_model().update(count,
+                                                         kinematics.data(),
+                                                         rho.data(),
+                                                         e.data(),
+                                                         states.data(),
+                                                         responses.data());
+        for (unsigned int i = 0; i < count; ++i)
+          {
+            const auto [q, v]   = where[i];
+            const double mass   = w[q][first_partial_density + m][v];
+            const auto  &B      = states[i].distortion;
+            const double stored = responses[i].stored_energy;
+            if (!std::isfinite(stored) || !std::isfinite(B.norm()))
+              continue;
+            for (unsigned int j = 0; j < n_distortion; ++j)
+              w[q][h + j][v] =
+                mass * B[distortion_row(j)][distortion_column(j)];
+            w[q][h + n_distortion][v] = mass * states[i].plastic_strain;
+            // The stored energy released (W - W') heats the material.
+            w[q][first_partial_energy + m][v] +=
+              w[q][first_volume_fraction + m][v] * W[i] - mass * stored;
+          }
+      }
+  }
+
+
+#define REGOLITH_INSTANTIATE(dim, n, s)                             \
+  template void MultiMaterialSystem<dim, n, s>::relax(unsigned int, \
+                                                      StateTensor *) const;
   REGOLITH_FOR_EACH_MULTIMATERIAL_SYSTEM(REGOLITH_INSTANTIATE)
 #undef REGOLITH_INSTANTIATE
 } // namespace regolith::physics

@@ -115,7 +115,7 @@ namespace regolith::physics
           const double da = m_k / r - a_k;
           if (!(a_d - da >= resolved_fraction_of(materials, donor)))
             continue;
-          std::array<double, 5 + 3 * 8> trial;
+          std::array<double, 64> trial;
           Assert(layout.n_components() <= trial.size(),
                  dealii::ExcInternalError());
           std::copy(w_m, w_m + layout.n_components(), trial.begin());
@@ -192,16 +192,15 @@ namespace regolith::physics
 
 
 
-  template <int dim, int n_materials_>
+  template <int dim, int n_materials_, bool strength_>
   bool
-  MultiMaterialSystem<dim, n_materials_>::repair_mean(double *w_mean) const
+  MultiMaterialSystem<dim, n_materials_, strength_>::repair_mean(
+    double *w_mean) const
   {
     const double a_present = present_fraction();
-    const bool   given =
-      give_volume_to_dense_sprays(materials, {dim, n_materials}, w_mean);
+    const bool given = give_volume_to_dense_sprays(materials, layout(), w_mean);
     const bool expanded =
-      expand_compressed_condensed(materials, {dim, n_materials}, w_mean) ||
-      given;
+      expand_compressed_condensed(materials, layout(), w_mean) || given;
     // Repaired if inadmissible: unresolved materials, and condensed ones
     // below 1 % of the cell (a resolved spray: steel at 1.1e-4 of a gas
     // cell, 99.9 % of its mass, at 2 rho0 below its cold curve stopped the
@@ -325,8 +324,8 @@ namespace regolith::physics
 
 
 
-#define REGOLITH_INSTANTIATE(dim, n) \
-  template bool MultiMaterialSystem<dim, n>::repair_mean(double *) const;
+#define REGOLITH_INSTANTIATE(dim, n, s) \
+  template bool MultiMaterialSystem<dim, n, s>::repair_mean(double *) const;
   REGOLITH_FOR_EACH_MULTIMATERIAL_SYSTEM(REGOLITH_INSTANTIATE)
 #undef REGOLITH_INSTANTIATE
 } // namespace regolith::physics

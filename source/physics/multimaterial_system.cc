@@ -37,9 +37,10 @@ namespace regolith::physics
   } // namespace
 
 
-  template <int dim, int n_materials_>
+  template <int dim, int n_materials_, bool strength_>
   bool
-  MultiMaterialSystem<dim, n_materials_>::is_admissible(const double *w) const
+  MultiMaterialSystem<dim, n_materials_, strength_>::is_admissible(
+    const double *w) const
   {
     if (!(w[0] > 0.) || !std::isfinite(internal_energy(w)))
       return false;
@@ -60,9 +61,9 @@ namespace regolith::physics
 
 
 
-  template <int dim, int n_materials_>
-  typename MultiMaterialSystem<dim, n_materials_>::Margin
-  MultiMaterialSystem<dim, n_materials_>::admissibility_margin(
+  template <int dim, int n_materials_, bool strength_>
+  typename MultiMaterialSystem<dim, n_materials_, strength_>::Margin
+  MultiMaterialSystem<dim, n_materials_, strength_>::admissibility_margin(
     const double *w_mean) const
   {
     Margin margin;
@@ -86,10 +87,11 @@ namespace regolith::physics
 
 
 
-  template <int dim, int n_materials_>
+  template <int dim, int n_materials_, bool strength_>
   bool
-  MultiMaterialSystem<dim, n_materials_>::is_inside(const double *w,
-                                                    const Margin &margin) const
+  MultiMaterialSystem<dim, n_materials_, strength_>::is_inside(
+    const double *w,
+    const Margin &margin) const
   {
     // Present from half the presence fraction: the limiter's bisection
     // stops where a trace would become present with a polynomial's energy,
@@ -115,9 +117,9 @@ namespace regolith::physics
 
 
 
-  template <int dim, int n_materials_>
+  template <int dim, int n_materials_, bool strength_>
   double
-  MultiMaterialSystem<dim, n_materials_>::linear_bounds_factor(
+  MultiMaterialSystem<dim, n_materials_, strength_>::linear_bounds_factor(
     const double *w_mean,
     const double *w) const
   {
@@ -139,9 +141,9 @@ namespace regolith::physics
   }
 
 
-  template <int dim, int n_materials_>
+  template <int dim, int n_materials_, bool strength_>
   void
-  MultiMaterialSystem<dim, n_materials_>::raise_to_wave_speed_bound(
+  MultiMaterialSystem<dim, n_materials_, strength_>::raise_to_wave_speed_bound(
     const unsigned int n,
     Thermodynamics    &thermo,
     const Number *,
@@ -185,9 +187,9 @@ namespace regolith::physics
 
 
 
-  template <int dim, int n_materials_>
+  template <int dim, int n_materials_, bool strength_>
   void
-  MultiMaterialSystem<dim, n_materials_>::frozen_sound_speed(
+  MultiMaterialSystem<dim, n_materials_, strength_>::frozen_sound_speed(
     const unsigned int    n,
     const Thermodynamics &thermo,
     Number               *c) const
@@ -205,10 +207,16 @@ namespace regolith::physics
                 Number(1.),
                 thermo.c_k[m][q],
                 Number(0.));
+            // With strength, the longitudinal speed c_L^2 = c^2 + 4G/(3 rho).
+            const Number c_l2 =
+              materials.shear_modulus(m) > 0. ?
+                c_k * c_k + Number(4. / 3. * materials.shear_modulus(m)) /
+                              thermo.rho_k[m][q] :
+                c_k * c_k;
             c2 += dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
               c_k,
               c_k,
-              thermo.y_k[m][q] * c_k * c_k,
+              thermo.y_k[m][q] * c_l2,
               Number(0.));
           }
         c[q] = std::sqrt(c2);
@@ -217,11 +225,12 @@ namespace regolith::physics
 
 
 
-  template <int dim, int n_materials_>
+  template <int dim, int n_materials_, bool strength_>
   bool
-  MultiMaterialSystem<dim, n_materials_>::interface_pair(const double *w_mean,
-                                                         unsigned int &a,
-                                                         unsigned int &b) const
+  MultiMaterialSystem<dim, n_materials_, strength_>::interface_pair(
+    const double *w_mean,
+    unsigned int &a,
+    unsigned int &b) const
   {
     // A material takes part by its volume or by its mass: steel at a volume
     // fraction of 1e-5 in a gas of 1e-3 kg/m^3 holds most of the mass.
@@ -240,9 +249,9 @@ namespace regolith::physics
 
 
 
-  template <int dim, int n_materials_>
+  template <int dim, int n_materials_, bool strength_>
   double
-  MultiMaterialSystem<dim, n_materials_>::sharpened_profile_mean(
+  MultiMaterialSystem<dim, n_materials_, strength_>::sharpened_profile_mean(
     const double      *w_mean,
     const unsigned int a,
     const unsigned int b) const
@@ -255,14 +264,15 @@ namespace regolith::physics
 
 
 
-  template <int dim, int n_materials_>
+  template <int dim, int n_materials_, bool strength_>
   void
-  MultiMaterialSystem<dim, n_materials_>::sharpened_states(const double *w_mean,
-                                                           const unsigned int a,
-                                                           const unsigned int b,
-                                                           const unsigned int n,
-                                                           const double *phi,
-                                                           double *states) const
+  MultiMaterialSystem<dim, n_materials_, strength_>::sharpened_states(
+    const double      *w_mean,
+    const unsigned int a,
+    const unsigned int b,
+    const unsigned int n,
+    const double      *phi,
+    double            *states) const
   {
     const double floor = present_fraction();
     const double sum =
@@ -277,8 +287,12 @@ namespace regolith::physics
       internal += w_mean[first_partial_energy + m];
     // The energy no material holds (kinetic energy dissipated in the cell),
     // per unit mass: the same heating per kilogram everywhere in the cell.
+    // (The stored elastic energy scales with the volume fractions as the
+    // mass-weighted distortions do, and is added per point.)
     const double rest_per_mass =
-      (w_mean[State::energy] - kinetic - internal) / w_mean[State::density];
+      (w_mean[State::energy] - kinetic - internal -
+       stored_elastic_energy(materials, layout(), w_mean)) /
+      w_mean[State::density];
     for (unsigned int q = 0; q < n; ++q)
       {
         double *w = states + q * n_components;
@@ -287,6 +301,9 @@ namespace regolith::physics
             w[first_volume_fraction + m] = w_mean[first_volume_fraction + m];
             w[first_partial_density + m] = w_mean[first_partial_density + m];
             w[first_partial_energy + m]  = w_mean[first_partial_energy + m];
+            for (unsigned int j = 0; j < n_history; ++j)
+              w[first_history + m * n_history + j] =
+                w_mean[first_history + m * n_history + j];
           }
         const double a_a = floor + (sum - 2. * floor) * phi[q];
         for (const auto &[m, a_m] :
@@ -296,6 +313,8 @@ namespace regolith::physics
             w[first_volume_fraction + m] = a_m;
             w[first_partial_density + m] *= ratio;
             w[first_partial_energy + m] *= ratio;
+            for (unsigned int j = 0; j < n_history; ++j)
+              w[first_history + m * n_history + j] *= ratio;
           }
         double rho = 0., energy = 0.;
         for (unsigned int m = 0; m < n_materials; ++m)
@@ -303,7 +322,8 @@ namespace regolith::physics
             rho += w[first_partial_density + m];
             energy += w[first_partial_energy + m];
           }
-        energy += rest_per_mass * rho;
+        energy +=
+          rest_per_mass * rho + stored_elastic_energy(materials, layout(), w);
         w[State::density] = rho;
         for (unsigned int d = 0; d < dim; ++d)
           {
@@ -315,39 +335,41 @@ namespace regolith::physics
   }
 
 
-#define REGOLITH_INSTANTIATE(dim, n)                                            \
-  template bool MultiMaterialSystem<dim, n>::is_admissible(const double *)      \
-    const;                                                                      \
-  template typename MultiMaterialSystem<dim, n>::Margin                         \
-  MultiMaterialSystem<dim, n>::admissibility_margin(const double *) const;      \
-  template bool   MultiMaterialSystem<dim, n>::is_inside(const double *,        \
-                                                       const Margin &) const; \
-  template double MultiMaterialSystem<dim, n>::linear_bounds_factor(            \
-    const double *,                                                             \
-    const double *) const;                                                      \
-  template void MultiMaterialSystem<dim, n>::raise_to_wave_speed_bound(         \
-    unsigned int,                                                               \
-    Thermodynamics &,                                                           \
-    const Number *,                                                             \
-    Number *) const;                                                            \
-  template void MultiMaterialSystem<dim, n>::frozen_sound_speed(                \
-    unsigned int,                                                               \
-    const Thermodynamics &,                                                     \
-    Number *) const;                                                            \
-  template bool MultiMaterialSystem<dim, n>::interface_pair(const double *,     \
-                                                            unsigned int &,     \
-                                                            unsigned int &)     \
-    const;                                                                      \
-  template double MultiMaterialSystem<dim, n>::sharpened_profile_mean(          \
-    const double *,                                                             \
-    unsigned int,                                                               \
-    unsigned int) const;                                                        \
-  template void MultiMaterialSystem<dim, n>::sharpened_states(const double *,   \
-                                                              unsigned int,     \
-                                                              unsigned int,     \
-                                                              unsigned int,     \
-                                                              const double *,   \
-                                                              double *) const;
+#define REGOLITH_INSTANTIATE(dim, n, s)                                        \
+  template bool MultiMaterialSystem<dim, n, s>::is_admissible(const double *)  \
+    const;                                                                     \
+  template typename MultiMaterialSystem<dim, n, s>::Margin                     \
+  MultiMaterialSystem<dim, n, s>::admissibility_margin(const double *) const;  \
+  template bool MultiMaterialSystem<dim, n, s>::is_inside(const double *,      \
+                                                          const Margin &)      \
+    const;                                                                     \
+  template double MultiMaterialSystem<dim, n, s>::linear_bounds_factor(        \
+    const double *,                                                            \
+    const double *) const;                                                     \
+  template void MultiMaterialSystem<dim, n, s>::raise_to_wave_speed_bound(     \
+    unsigned int,                                                              \
+    Thermodynamics &,                                                          \
+    const Number *,                                                            \
+    Number *) const;                                                           \
+  template void MultiMaterialSystem<dim, n, s>::frozen_sound_speed(            \
+    unsigned int,                                                              \
+    const Thermodynamics &,                                                    \
+    Number *) const;                                                           \
+  template bool MultiMaterialSystem<dim, n, s>::interface_pair(const double *, \
+                                                               unsigned int &, \
+                                                               unsigned int &) \
+    const;                                                                     \
+  template double MultiMaterialSystem<dim, n, s>::sharpened_profile_mean(      \
+    const double *,                                                            \
+    unsigned int,                                                              \
+    unsigned int) const;                                                       \
+  template void MultiMaterialSystem<dim, n, s>::sharpened_states(              \
+    const double *,                                                            \
+    unsigned int,                                                              \
+    unsigned int,                                                              \
+    unsigned int,                                                              \
+    const double *,                                                            \
+    double *) const;
   REGOLITH_FOR_EACH_MULTIMATERIAL_SYSTEM(REGOLITH_INSTANTIATE)
 #undef REGOLITH_INSTANTIATE
 } // namespace regolith::physics

@@ -64,7 +64,9 @@ namespace regolith::postprocess
     std::vector<dealii::Vector<double>>                &computed) const
   {
     const unsigned int                 n_materials = materials->size();
-    const physics::MultiMaterialLayout layout{dim, n_materials};
+    const physics::MultiMaterialLayout layout{dim,
+                                              n_materials,
+                                              materials->has_strength()};
     for (unsigned int q = 0; q < inputs.solution_values.size(); ++q)
       {
         const double *w     = inputs.solution_values[q].begin();
@@ -105,6 +107,21 @@ namespace regolith::postprocess
             out[first + 1]           = s.density;
             out[first + 2]           = p_m;
             out[first + 3]           = T_m;
+            // With strength: von Mises stress and plastic strain.
+            if (layout.strength)
+              {
+                double             deviator[3][3];
+                const double       mass = w[layout.partial_density(m)];
+                const unsigned int at   = dim + 6 + 4 * n_materials + 2 * m;
+                out[at]                 = physics::material_deviator(*materials,
+                                                     layout,
+                                                     m,
+                                                     w,
+                                                     deviator);
+                out[at + 1] = mass > 0. && materials->shear_modulus(m) > 0. ?
+                                w[layout.plastic_strain(m)] / mass :
+                                0.;
+              }
           }
         out[dim + 1] = a > 0. ? p / a : 0.;
         out[dim + 2] = physics::specific_internal_energy<dim>(&w[0]);
@@ -133,6 +150,11 @@ namespace regolith::postprocess
         for (const std::string quantity :
              {"volume_fraction_", "density_", "pressure_", "temperature_"})
           names.push_back(quantity + material);
+    if (materials && materials->has_strength())
+      for (const auto &material : materials->names)
+        for (const std::string quantity :
+             {"equivalent_stress_", "plastic_strain_"})
+          names.push_back(quantity + material);
     return names;
   }
 
@@ -145,7 +167,9 @@ namespace regolith::postprocess
     std::vector<DataComponentInterpretation> kinds = {component_is_scalar};
     for (unsigned int d = 0; d < dim; ++d)
       kinds.push_back(component_is_part_of_vector);
-    const unsigned int n_scalars = 5 + (materials ? 4 * materials->size() : 0);
+    const unsigned int n_scalars =
+      5 +
+      (materials ? (materials->has_strength() ? 6 : 4) * materials->size() : 0);
     for (unsigned int i = 0; i < n_scalars; ++i)
       kinds.push_back(component_is_scalar);
     return kinds;

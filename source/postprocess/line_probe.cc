@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <type_traits>
 
 namespace regolith::postprocess
 {
@@ -126,14 +127,47 @@ namespace regolith::postprocess
     solution.update_ghost_values();
     Utilities::MPI::RemotePointEvaluation<dim> cache(1e-8);
     const unsigned int n_materials = materials ? materials->size() : 0;
-    const auto         values =
-      n_materials == 0 ?
-                point_states<dim + 2>(mapping, dof_handler, solution, points, cache) :
-              n_materials == 1 ?
-                point_states<dim + 5>(mapping, dof_handler, solution, points, cache) :
-              n_materials == 2 ?
-                point_states<dim + 8>(mapping, dof_handler, solution, points, cache) :
-                point_states<dim + 11>(mapping, dof_handler, solution, points, cache);
+    const physics::MultiMaterialLayout layout{dim,
+                                              n_materials,
+                                              materials &&
+                                                materials->has_strength()};
+    // VectorTools::point_values needs the number of components at compile
+    // time: the fluid systems, and those with strength (B'e, eps_p).
+    const auto states_of = [&](const auto n) {
+      return point_states<decltype(n)::value>(mapping,
+                                              dof_handler,
+                                              solution,
+                                              points,
+                                              cache);
+    };
+    constexpr unsigned int nb = physics::n_distortion_components(dim) + 1;
+    std::vector<std::vector<double>> values;
+    switch (n_materials == 0 ? dim + 2 : layout.n_components())
+      {
+        case dim + 2:
+          values = states_of(std::integral_constant<int, dim + 2>());
+          break;
+        case dim + 5:
+          values = states_of(std::integral_constant<int, dim + 5>());
+          break;
+        case dim + 8:
+          values = states_of(std::integral_constant<int, dim + 8>());
+          break;
+        case dim + 11:
+          values = states_of(std::integral_constant<int, dim + 11>());
+          break;
+        case dim + 5 + nb:
+          values = states_of(std::integral_constant<int, dim + 5 + nb>());
+          break;
+        case dim + 8 + 2 * nb:
+          values = states_of(std::integral_constant<int, dim + 8 + 2 * nb>());
+          break;
+        case dim + 11 + 3 * nb:
+          values = states_of(std::integral_constant<int, dim + 11 + 3 * nb>());
+          break;
+        default:
+          AssertThrow(false, ExcInternalError());
+      }
     AssertThrow(cache.all_points_found(),
                 ExcMessage("Output/Line probe: some points lie outside the "
                            "domain"));
@@ -146,9 +180,17 @@ namespace regolith::postprocess
       for (const auto &name : materials->names)
         out << ",volume_fraction_" << name << ",density_" << name
             << ",pressure_" << name;
+    // With strength: the mixture's normal stress sigma_xx (tension
+    // positive, paper A6), and per material its von Mises stress and
+    // plastic strain.
+    if (layout.strength)
+      {
+        out << ",stress_xx";
+        for (const auto &name : materials->names)
+          out << ",equivalent_stress_" << name << ",plastic_strain_" << name;
+      }
     out << '\n';
     out << std::setprecision(10);
-    const physics::MultiMaterialLayout layout{dim, n_materials};
     for (unsigned int i = 0; i < points.size(); ++i)
       {
         const auto  &w    = values[i];
@@ -166,7 +208,9 @@ namespace regolith::postprocess
           out << eos.pressure(rho, e) << '\n';
         else
           {
-            out << physics::mixture_pressure(*materials, layout, w.data());
+            const double p =
+              physics::mixture_pressure(*materials, layout, w.data());
+            out << p;
             for (unsigned int m = 0; m < n_materials; ++m)
               {
                 const auto s =
@@ -176,6 +220,31 @@ namespace regolith::postprocess
                           materials->eos[m]->pressure(s.density,
                                                       s.internal_energy) :
                           0.);
+              }
+            if (layout.strength)
+              {
+                double              sigma_xx = -p, deviator[3][3];
+                std::vector<double> equivalent(n_materials);
+                for (unsigned int m = 0; m < n_materials; ++m)
+                  {
+                    equivalent[m] = physics::material_deviator(*materials,
+                                                               layout,
+                                                               m,
+                                                               w.data(),
+                                                               deviator);
+                    if (w[layout.volume_fraction(m)] >=
+                        materials->present_fraction())
+                      sigma_xx += w[layout.volume_fraction(m)] * deviator[0][0];
+                  }
+                out << ',' << sigma_xx;
+                for (unsigned int m = 0; m < n_materials; ++m)
+                  {
+                    const double mass = w[layout.partial_density(m)];
+                    out << ',' << equivalent[m] << ','
+                        << (mass > 0. && materials->shear_modulus(m) > 0. ?
+                              w[layout.plastic_strain(m)] / mass :
+                              0.);
+                  }
               }
             out << '\n';
           }

@@ -9,6 +9,7 @@
 
 #include <regolith/base/exceptions.h>
 #include <regolith/eos/library.h>
+#include <regolith/material/material.h>
 #include <regolith/mesh/surface_shape.h>
 #include <regolith/problem/material_regions.h>
 
@@ -190,6 +191,9 @@ namespace regolith::problem
         prm.enter_subsection("Equation of state");
         eos::declare_parameters(prm);
         prm.leave_subsection();
+        // Thermal model and Constitutive model: hydrodynamic (a fluid) or
+        // von Mises (a solid with strength, doc/solids.md).
+        material::declare_parameters(prm);
         prm.enter_subsection("Initial state");
         ExpressionSolution<dim>::declare_parameters(prm);
         prm.leave_subsection();
@@ -296,6 +300,36 @@ namespace regolith::problem
         prm.enter_subsection("Equation of state");
         materials.eos.push_back(eos::create(prm, path + "/Equation of state"));
         prm.leave_subsection();
+        prm.enter_subsection("Constitutive model");
+        const std::string model = prm.get("Model");
+        prm.leave_subsection();
+        materials.solids.emplace_back();
+        materials.shear_moduli.push_back(0.);
+        if (model != "hydrodynamic")
+          {
+            check_input(model == "von Mises",
+                        path + "/Constitutive model/Model",
+                        "hydrodynamic or von Mises in the DG solver ('" +
+                          model +
+                          "' runs in the material-point driver; porosity "
+                          "and breakage in the DG solver are not built yet)");
+            check_input(materials.eos.back()->is_condensed(),
+                        path + "/Constitutive model/Model",
+                        "hydrodynamic for a gas: von Mises needs a "
+                        "condensed equation of state (Mie-Gruneisen, "
+                        "Tillotson, stiffened gas), got '" +
+                          materials.eos.back()->name() + "'");
+            std::shared_ptr<const material::Material> solid =
+              material::create(prm, path);
+            const auto &c = solid->constitutive_model();
+            materials.shear_moduli.back() =
+              c.response(c.initial_state(293., false)).shear_modulus;
+            // The system's EOS is the solid's own (the same parameters).
+            materials.eos.back() = std::shared_ptr<const eos::EquationOfState>(
+              solid,
+              &solid->equation_of_state());
+            materials.solids.back() = solid;
+          }
         prm.enter_subsection("Initial state");
         states.push_back(
           std::make_unique<ExpressionSolution<dim>>(prm,
@@ -321,6 +355,7 @@ namespace regolith::problem
     const unsigned int i_rho    = dim + 2;
     const unsigned int i_energy = dim + 2 + n;
     const unsigned int i_alpha  = dim + 2 + 2 * n;
+    const auto         where    = layout();
     std::fill(w.begin(), w.end(), 0.);
     std::vector<double> a(n);
     double              a_sum = 0.;
@@ -378,6 +413,9 @@ namespace regolith::problem
         w[i_alpha + m]  = a[m];
         w[i_rho + m]    = a[m] * state[m].density;
         w[i_energy + m] = a[m] * state[m].density * e;
+        // Unstrained: B'e = I, no plastic strain.
+        for (unsigned int j = 0; j < 3 && where.strength; ++j)
+          w[where.distortion(m, j)] = a[m] * state[m].density;
         rho += w[i_rho + m];
         rho_e += w[i_energy + m];
       }

@@ -229,6 +229,13 @@ namespace regolith::dg
   std::unique_ptr<DGOperatorBase<dim>>
   make_multimaterial_operator(const OperatorSettings<dim> &settings);
 
+  /// The same for the multi-material system with strength (solids), for
+  /// the combinations of CMakeLists.txt's REGOLITH_SOLID_SYSTEMS
+  /// (solid_operator_<dim>d_p<k>_m<n>.cc).
+  template <int dim, int degree, int n_materials>
+  std::unique_ptr<DGOperatorBase<dim>>
+  make_solid_operator(const OperatorSettings<dim> &settings);
+
   /// Builds the operator of a degree chosen at run time,
   /// 0..REGOLITH_MAX_DEGREE, for the system the settings name: Euler or,
   /// with settings.materials, the multi-material system (degrees

@@ -12,6 +12,7 @@
 #include <deal.II/matrix_free/operators.h>
 #include <deal.II/matrix_free/tools.h>
 
+#include <regolith/base/exceptions.h>
 #include <regolith/dg/dg_operator.h>
 #include <regolith/dg/positivity_points.h>
 #include <regolith/dg/thinc_profile.h>
@@ -426,7 +427,16 @@ namespace regolith::dg
                                          System                       system)
     : settings(settings)
     , system(std::move(system))
-  {}
+  {
+    // HLLC's star states assume a scalar pressure: a shear traction has
+    // no contact wave in them.
+    if constexpr (System::has_strength)
+      check_input(settings.flux != physics::NumericalFlux::hllc,
+                  "Discretization/Numerical flux",
+                  "local Lax-Friedrichs with solids (a material with a "
+                  "Constitutive model of strength): HLLC assumes a scalar "
+                  "pressure");
+  }
 
 
 
@@ -685,6 +695,27 @@ namespace regolith::dg
     for (unsigned int q = 0; q < n_q; ++q)
       {
         const StateTensor w = phi.get_value(q);
+        if constexpr (System::has_strength)
+          {
+            // sigma = -p I + s: the flux of m and rho E less s and s u.
+            phi.submit_value(system.nonconservative_product(
+                               w,
+                               thermo_m,
+                               q,
+                               System::velocity_gradient(w,
+                                                         phi.get_gradient(q))),
+                             q);
+            auto flux     = physics::euler_flux<dim>(w, velocities[q], p_m[q]);
+            const auto &s = thermo_m.deviator[q];
+            for (unsigned int d = 0; d < dim; ++d)
+              for (unsigned int e = 0; e < dim; ++e)
+                {
+                  flux[State::first_momentum + e][d] -= s[e][d];
+                  flux[State::energy][d] -= s[e][d] * velocities[q][e];
+                }
+            phi.submit_gradient(flux, q);
+            continue;
+          }
         if constexpr (System::has_nonconservative_terms)
           phi.submit_value(system.nonconservative_coefficients(w, thermo_m, q) *
                              System::velocity_divergence(w,
@@ -729,15 +760,48 @@ namespace regolith::dg
     const StateTensor                    &w_p,
     const dealii::Tensor<1, dim, Number> &normal) const
   {
-    const StateTensor flux = physics::numerical_flux<dim>(settings.flux,
-                                                          w_m,
-                                                          w_p,
-                                                          p_m[q],
-                                                          p_p[q],
-                                                          c_m[q],
-                                                          c_p[q],
-                                                          normal);
-    if constexpr (System::has_nonconservative_terms)
+    StateTensor flux = physics::numerical_flux<dim>(settings.flux,
+                                                    w_m,
+                                                    w_p,
+                                                    p_m[q],
+                                                    p_p[q],
+                                                    c_m[q],
+                                                    c_p[q],
+                                                    normal);
+    if constexpr (System::has_strength)
+      {
+        // Local Lax-Friedrichs (the constructor allows no other) with the
+        // longitudinal speeds: the mean of both sides' stress fluxes, and
+        // the non-conservative products with L = (u* - u) (x) n, u* the
+        // mean velocity (whose normal part is LLF's unit scalar flux).
+        const auto  u_m    = physics::velocity<dim>(w_m);
+        const auto  u_p    = physics::velocity<dim>(w_p);
+        const auto &s_m    = thermo_m.deviator[q];
+        const auto &s_p    = thermo_p.deviator[q];
+        const auto  u_star = Number(0.5) * (u_m + u_p);
+        for (unsigned int e = 0; e < dim; ++e)
+          {
+            Number traction = Number(), power = Number();
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                traction += (s_m[e][d] + s_p[e][d]) * normal[d];
+                power += (s_m[e][d] * u_m[e] + s_p[e][d] * u_p[e]) * normal[d];
+              }
+            flux[State::first_momentum + e] -= Number(0.5) * traction;
+            flux[State::energy] -= Number(0.5) * power;
+          }
+        typename System::Gradient jump_m, jump_p;
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int j = 0; j < dim; ++j)
+            {
+              jump_m[i][j] = (u_star[i] - u_m[i]) * normal[j];
+              jump_p[i][j] = (u_star[i] - u_p[i]) * normal[j];
+            }
+        submit(q,
+               flux - system.nonconservative_product(w_m, thermo_m, q, jump_m),
+               flux - system.nonconservative_product(w_p, thermo_p, q, jump_p));
+      }
+    else if constexpr (System::has_nonconservative_terms)
       {
         // S div u on the face: each side's S times the difference between
         // the numerical velocity flux (that of the conservative flux for a
@@ -893,6 +957,8 @@ namespace regolith::dg
           m_n += w_m[1 + d] * normal[d];
         for (unsigned int d = 0; d < dim; ++d)
           w_p[1 + d] -= Number(2.) * m_n * normal[d];
+        if constexpr (System::has_strength)
+          system.reflect_history(w_p, normal);
       }
     else if (type == BoundaryType::inflow)
       {
@@ -1319,5 +1385,16 @@ namespace regolith::dg
       DGOperator<dim, k, physics::MultiMaterialSystem<dim, n_materials>>>(
       settings,
       physics::MultiMaterialSystem<dim, n_materials>(settings.materials));
+  }
+
+
+  template <int dim, int k, int n_materials>
+  std::unique_ptr<DGOperatorBase<dim>>
+  make_solid_operator(const OperatorSettings<dim> &settings)
+  {
+    using System = physics::MultiMaterialSystem<dim, n_materials, true>;
+    return std::make_unique<DGOperator<dim, k, System>>(settings,
+                                                        System(
+                                                          settings.materials));
   }
 } // namespace regolith::dg

@@ -55,6 +55,7 @@ namespace regolith::physics
     static constexpr bool         has_nonconservative_terms = false;
     static constexpr bool         has_relaxation            = false;
     static constexpr bool         has_interface_sharpening  = false;
+    static constexpr bool         has_strength              = false;
     static constexpr bool         has_trace_materials       = false;
     using Thermodynamics = PointThermodynamics;
     using Number         = VectorizedNumber;

@@ -3,8 +3,10 @@
 #pragma once
 
 #include <regolith/eos/equation_of_state.h>
+#include <regolith/material/material.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
@@ -58,6 +60,27 @@ namespace regolith::physics
     double wave_speed_raise_limit = 4.;
     /// See energy_ceiling().
     std::vector<double> energy_ceilings;
+    /// Per material: the constitutive model of a solid (Multi-material/
+    /// Material N/Constitutive model), null for a fluid, and its shear
+    /// modulus G (0 for a fluid).
+    std::vector<std::shared_ptr<const material::Material>> solids;
+    std::vector<double>                                    shear_moduli;
+
+    /// Whether some material has strength (the run needs the system with
+    /// elastic distortion components).
+    bool
+    has_strength() const
+    {
+      return std::any_of(shear_moduli.begin(),
+                         shear_moduli.end(),
+                         [](const double g) { return g > 0.; });
+    }
+
+    double
+    shear_modulus(const unsigned int m) const
+    {
+      return m < shear_moduli.size() ? shear_moduli[m] : 0.;
+    }
 
     unsigned int
     size() const
@@ -143,15 +166,56 @@ namespace regolith::physics
   };
 
 
+  /// Number of components of the unimodular elastic distortion B'e kept
+  /// in dimension @p dim: xx, yy, zz (1D), and xy (2D), xz, yz (3D).
+  constexpr unsigned int
+  n_distortion_components(const int dim)
+  {
+    return dim == 1 ? 3 : (dim == 2 ? 4 : 6);
+  }
+
+  /// Row and column of distortion component @p j (xx, yy, zz, xy, xz, yz).
+  constexpr unsigned int
+  distortion_row(const unsigned int j)
+  {
+    return j < 3 ? j : (j == 5 ? 1 : 0);
+  }
+  constexpr unsigned int
+  distortion_column(const unsigned int j)
+  {
+    return j < 3 ? j : (j == 3 ? 1 : 2);
+  }
+
   /**
    * Where the quantities of material m sit in the state of the
    * multi-material system with n materials in dimension dim
    * (MultiMaterialSystem): after (rho, rho u, rho E) come the n partial
-   * densities, the n partial energies and the n volume fractions.
+   * densities, the n partial energies and the n volume fractions; with
+   * strength, then per material its mass-weighted history: a_k rho_k B'e
+   * (n_distortion_components()) and a_k rho_k eps_p (equivalent plastic
+   * strain).
    */
   struct MultiMaterialLayout
   {
     unsigned int dim, n_materials;
+    bool         strength = false;
+
+    unsigned int
+    n_history() const
+    {
+      return strength ? n_distortion_components(dim) + 1 : 0;
+    }
+    /// a_k rho_k B'e_j of material m (j < n_distortion_components(dim)).
+    unsigned int
+    distortion(const unsigned int m, const unsigned int j) const
+    {
+      return dim + 2 + 3 * n_materials + m * n_history() + j;
+    }
+    unsigned int
+    plastic_strain(const unsigned int m) const
+    {
+      return distortion(m, n_distortion_components(dim));
+    }
 
     unsigned int
     partial_density(const unsigned int m) const
@@ -171,9 +235,75 @@ namespace regolith::physics
     unsigned int
     n_components() const
     {
-      return dim + 2 + 3 * n_materials;
+      return dim + 2 + 3 * n_materials + n_materials * n_history();
     }
   };
+
+
+  /**
+   * Stored elastic energy per unit volume of the mixture at @p w, sum_k a_k
+   * (G_k/2)(tr B'e_k - 3) (the neo-Hookean energy of material::VonMises),
+   * over the materials with strength and a positive mass; 0 without
+   * strength. The material energies a_k rho_k e_k are thermodynamic (the
+   * EOS's); rho E holds this besides them and the kinetic energy.
+   */
+  inline double
+  stored_elastic_energy(const MaterialList        &materials,
+                        const MultiMaterialLayout &layout,
+                        const double              *w)
+  {
+    if (!layout.strength)
+      return 0.;
+    double W = 0.;
+    for (unsigned int m = 0; m < layout.n_materials; ++m)
+      {
+        const double mass = w[layout.partial_density(m)];
+        const double G    = materials.shear_modulus(m);
+        if (G > 0. && mass > 0.)
+          W += w[layout.volume_fraction(m)] * 0.5 * G *
+               ((w[layout.distortion(m, 0)] + w[layout.distortion(m, 1)] +
+                 w[layout.distortion(m, 2)]) /
+                  mass -
+                3.);
+      }
+    return W;
+  }
+
+
+  /**
+   * The stress deviator G_m dev(B'e_m) of material @p m at @p w (3 x 3,
+   * tension positive) into @p s, and its von Mises equivalent sqrt(3/2)|s|
+   * returned; zero for a fluid, a material without mass, or without
+   * strength in the layout.
+   */
+  inline double
+  material_deviator(const MaterialList        &materials,
+                    const MultiMaterialLayout &layout,
+                    const unsigned int         m,
+                    const double              *w,
+                    double (&s)[3][3])
+  {
+    for (auto &row : s)
+      for (double &v : row)
+        v = 0.;
+    const double mass = w[layout.partial_density(m)];
+    const double G    = materials.shear_modulus(m);
+    if (!layout.strength || !(G > 0.) || !(mass > 0.))
+      return 0.;
+    for (unsigned int j = 0; j < n_distortion_components(layout.dim); ++j)
+      s[distortion_row(j)][distortion_column(j)] =
+        s[distortion_column(j)][distortion_row(j)] =
+          G * w[layout.distortion(m, j)] / mass;
+    const double third = (s[0][0] + s[1][1] + s[2][2]) / 3.;
+    double       norm2 = 0.;
+    for (unsigned int i = 0; i < 3; ++i)
+      {
+        s[i][i] -= third;
+        for (unsigned int j = 0; j < 3; ++j)
+          norm2 += s[i][j] * s[i][j];
+      }
+    return std::sqrt(1.5 * norm2);
+  }
 
 
   /// Volume fraction, density and specific internal energy of material @p m
@@ -226,7 +356,8 @@ namespace regolith::physics
           floor += std::max(w[layout.partial_density(j)], 0.) *
                    materials.energy_floor(j);
         const double total = w[layout.dim + 1],
-                     rho_e = total - 0.5 * kinetic / w[0];
+                     rho_e = total - 0.5 * kinetic / w[0] -
+                             stored_elastic_energy(materials, layout, w);
         if (rho_e - floor > materials.dual_energy_threshold * (total - floor))
           energy = rho_e - others;
       }

@@ -43,20 +43,43 @@ namespace regolith::physics
    * advected by a linear operator: it stays uniform to round-off (Abgrall
    * 1996). relax() drives the pressures to equilibrium (the seed paper's
    * A7) and resets the material energies to the mixture energy.
+   *
+   * With @p strength_ (doc/solids.md), every material also carries its
+   * elastic distortion B'e (paper eq. 7) and plastic strain, mass-weighted
+   * (a_k rho_k B'e, a_k rho_k eps_p: advected with the material's mass),
+   *
+   *   d(a_k rho_k B'e)/dt + div(a_k rho_k B'e u)
+   *     = a_k rho_k (L B'e + B'e L^T - 2/3 (I:L) B'e),   L = grad u,
+   *
+   * a non-conservative product linear in L (volume: L from the gradients
+   * of the state; faces: (u* - u) (x) n with u* the mean velocity). The
+   * stress sigma = -p I + sum_k a_k G_k dev(B'e_k) (paper A6) enters the
+   * momentum and energy fluxes, the wave speeds are the longitudinal ones
+   * c_L^2 = c^2 + 4 G/(3 rho), and relax() returns B'e to the yield surface
+   * through the material's constitutive model (material::ConstitutiveModel,
+   * the code of the material-point driver), the stored energy it releases
+   * going into the material's energy.
    */
-  template <int dim, int n_materials_>
+  template <int dim, int n_materials_, bool strength_ = false>
   class MultiMaterialSystem
   {
   public:
-    static constexpr unsigned int n_materials           = n_materials_;
-    using State                                         = ConservedState<dim>;
+    static constexpr unsigned int n_materials  = n_materials_;
+    static constexpr bool         has_strength = strength_;
+    static constexpr unsigned int n_distortion =
+      strength_ ? n_distortion_components(dim) : 0;
+    /// Components per material after the volume fractions: B'e, eps_p.
+    static constexpr unsigned int n_history = strength_ ? n_distortion + 1 : 0;
+    using State                             = ConservedState<dim>;
     static constexpr unsigned int first_partial_density = dim + 2;
     static constexpr unsigned int first_partial_energy =
       first_partial_density + n_materials;
     static constexpr unsigned int first_volume_fraction =
       first_partial_energy + n_materials;
-    static constexpr unsigned int n_components =
+    static constexpr unsigned int first_history =
       first_volume_fraction + n_materials;
+    static constexpr unsigned int n_components =
+      first_history + n_materials * n_history;
     static constexpr bool has_nonconservative_terms = true;
     static constexpr bool has_relaxation            = true;
     static constexpr bool has_interface_sharpening  = true;
@@ -64,6 +87,13 @@ namespace regolith::physics
     using Number                                    = VectorizedNumber;
     using StateTensor = dealii::Tensor<1, n_components, Number>;
     using Velocity    = dealii::Tensor<1, dim, Number>;
+    using Gradient    = dealii::Tensor<2, dim, Number>;
+
+    static constexpr MultiMaterialLayout
+    layout()
+    {
+      return {dim, n_materials, strength_};
+    }
 
     /// Per point of a batch: mixture density and internal energy, and each
     /// material's density, energy, pressure and sound speed.
@@ -74,6 +104,9 @@ namespace regolith::physics
       /// fraction, and 1 where it is present (a_k >= present_fraction()).
       std::array<dealii::AlignedVector<Number>, n_materials> rho_k, e_k, p_k,
         c_k, y_k, present;
+      /// With strength: the mixture's stress deviator sum_k a_k G_k dev(B'e)
+      /// in the plane of the run (paper A6).
+      dealii::AlignedVector<Gradient> deviator;
 
       void
       resize(const unsigned int n)
@@ -81,6 +114,8 @@ namespace regolith::physics
         rho.resize(n);
         e.resize(n);
         p.resize(n);
+        if (strength_)
+          deviator.resize(n);
         for (unsigned int m = 0; m < n_materials; ++m)
           for (auto *v :
                {&rho_k[m], &e_k[m], &p_k[m], &c_k[m], &y_k[m], &present[m]})
@@ -104,6 +139,14 @@ namespace regolith::physics
            {"partial_density_", "partial_energy_", "volume_fraction_"})
         for (unsigned int m = 0; m < n_materials; ++m)
           names.push_back(prefix + materials.names[m]);
+      static const char *const axes[6] = {"xx", "yy", "zz", "xy", "xz", "yz"};
+      for (unsigned int m = 0; m < n_materials; ++m)
+        for (unsigned int j = 0; j < n_history; ++j)
+          names.push_back(
+            (j < n_distortion ?
+               std::string("partial_distortion_") + axes[j] + "_" :
+               std::string("partial_plastic_strain_")) +
+            materials.names[m]);
       return names;
     }
 
@@ -147,6 +190,8 @@ namespace regolith::physics
                                    thermo.e_k[m].data(),
                                    thermo.p_k[m].data());
       mixture_pressure(n, w, thermo, p);
+      if constexpr (strength_)
+        stress_deviator(n, w, thermo);
     }
 
     /// Mixture pressure and frozen sound speed sqrt(sum Y_k c_k^2).
@@ -166,12 +211,132 @@ namespace regolith::physics
                                                    thermo.p_k[m].data(),
                                                    thermo.c_k[m].data());
       mixture_pressure(n, w, thermo, p);
+      if constexpr (strength_)
+        stress_deviator(n, w, thermo);
       frozen_sound_speed(n, thermo, c);
       for (unsigned int q = 0; q < n; ++q)
         {
           thermo.rho[q] = w(q)[State::density];
           thermo.e[q]   = specific_internal_energy<dim>(w(q));
         }
+    }
+
+    /**
+     * With strength: the non-conservative products for a velocity gradient
+     * @p L at point @p q (volume: grad u; face: (u* - u) (x) n): S(w) I:L on
+     * the volume fractions and energies as nonconservative_coefficients(),
+     * and the stretching of paper eq. (7), L H + H L^T - 2/3 (I:L) H, on
+     * each H = a_k rho_k B'e (in-plane L; zz, xz, yz stretched by the
+     * in-plane parts only).
+     */
+    StateTensor
+    nonconservative_product(const StateTensor    &w,
+                            const Thermodynamics &thermo,
+                            const unsigned int    q,
+                            const Gradient       &L) const
+    {
+      const Number div = dealii::trace(L);
+      StateTensor  s   = nonconservative_coefficients(w, thermo, q) * div;
+      for (unsigned int m = 0; m < n_materials; ++m)
+        {
+          Number H[3][3] = {};
+          for (unsigned int j = 0; j < n_distortion; ++j)
+            H[distortion_row(j)][distortion_column(j)] =
+              H[distortion_column(j)][distortion_row(j)] =
+                w[first_history + m * n_history + j];
+          for (unsigned int j = 0; j < n_distortion; ++j)
+            {
+              const unsigned int a = distortion_row(j),
+                                 b = distortion_column(j);
+              Number r             = Number(-2. / 3.) * div * H[a][b];
+              for (unsigned int c = 0; c < dim; ++c)
+                {
+                  if (a < dim)
+                    r += L[a][c] * H[c][b];
+                  if (b < dim)
+                    r += H[a][c] * L[b][c];
+                }
+              s[first_history + m * n_history + j] = r;
+            }
+        }
+      return s;
+    }
+
+    /// grad u at a point from the state and its gradient: (grad m - u (x)
+    /// grad rho) / rho.
+    static Gradient
+    velocity_gradient(
+      const StateTensor &w,
+      const dealii::Tensor<1, n_components, dealii::Tensor<1, dim, Number>>
+        &grad_w)
+    {
+      const Number inverse_density = Number(1.) / w[State::density];
+      Gradient     L;
+      for (unsigned int i = 0; i < dim; ++i)
+        for (unsigned int j = 0; j < dim; ++j)
+          L[i][j] = (grad_w[State::first_momentum + i][j] -
+                     w[State::first_momentum + i] * inverse_density *
+                       grad_w[State::density][j]) *
+                    inverse_density;
+      return L;
+    }
+
+    /**
+     * With strength: the reflecting-wall ghost of the distortions of @p w
+     * (normal @p n): B'e mirrored, R B'e R with R = I - 2 n n in the plane,
+     * so that the wall carries the normal traction and no shear.
+     */
+    void
+    reflect_history(StateTensor &w, const Velocity &n) const
+    {
+      for (unsigned int m = 0; m < n_materials; ++m)
+        {
+          Number H[3][3] = {}, R[3][3] = {};
+          for (unsigned int j = 0; j < n_distortion; ++j)
+            H[distortion_row(j)][distortion_column(j)] =
+              H[distortion_column(j)][distortion_row(j)] =
+                w[first_history + m * n_history + j];
+          for (unsigned int a = 0; a < 3; ++a)
+            for (unsigned int b = 0; b < 3; ++b)
+              R[a][b] =
+                Number(a == b ? 1. : 0.) -
+                (a < dim && b < dim ? Number(2.) * n[a] * n[b] : Number());
+          for (unsigned int j = 0; j < n_distortion; ++j)
+            {
+              const unsigned int a = distortion_row(j),
+                                 b = distortion_column(j);
+              Number r             = Number();
+              for (unsigned int c = 0; c < 3; ++c)
+                for (unsigned int d = 0; d < 3; ++d)
+                  r += R[a][c] * H[c][d] * R[d][b];
+              w[first_history + m * n_history + j] = r;
+            }
+        }
+    }
+
+    /// Stored elastic energy per unit volume (physics::stored_elastic_energy())
+    /// at a point, 0 without strength.
+    Number
+    stored_energy(const StateTensor &w) const
+    {
+      Number W = Number();
+      if constexpr (strength_)
+        for (unsigned int m = 0; m < n_materials; ++m)
+          if (materials.shear_modulus(m) > 0.)
+            {
+              const unsigned int h = first_history + m * n_history;
+              const Number       mass =
+                std::max(w[first_partial_density + m], Number(1e-300));
+              W += dealii::compare_and_apply_mask<
+                dealii::SIMDComparison::greater_than>(
+                w[first_partial_density + m],
+                Number(0.),
+                w[first_volume_fraction + m] *
+                  Number(0.5 * materials.shear_modulus(m)) *
+                  ((w[h] + w[h + 1] + w[h + 2]) / mass - Number(3.)),
+                Number());
+            }
+      return W;
     }
 
     /// Each material's sound speed raised to its EOS's wave-speed bound,
@@ -289,6 +454,16 @@ namespace regolith::physics
                   bad[v] = true;
             }
         }
+      // The distortions per mass of the interior, and their stored energy.
+      if constexpr (strength_)
+        for (unsigned int q = 0; q < n; ++q)
+          {
+            const StateTensor w_q   = w_m(q);
+            const Number      ratio = rho_g[q] / w_q[State::density];
+            for (unsigned int c = first_history; c < n_components; ++c)
+              w_g[q][c] = w_q[c] * ratio;
+            w_g[q][State::energy] += stored_energy(w_g[q]);
+          }
       for (unsigned int q = 0; q < n; ++q)
         {
           const StateTensor w_q = w_m(q);
@@ -311,7 +486,7 @@ namespace regolith::physics
     double
     pressure(const double *w) const
     {
-      return physics::mixture_pressure(materials, {dim, n_materials}, w);
+      return physics::mixture_pressure(materials, layout(), w);
     }
 
     /**
@@ -522,13 +697,18 @@ namespace regolith::physics
     relax(const unsigned int n, StateTensor *w) const;
 
   private:
+    /// With strength, at the end of relax(): B'e of every resolved solid
+    /// returned to its yield surface by its constitutive model, the
+    /// released stored energy added to its energy; B'e = I elsewhere.
+    void
+    return_to_yield(unsigned int n, StateTensor *w) const;
+
     /// The specific energy of material m in @p w as the closure sees it
     /// (physics::material_state(): the mixture's where m alone is present).
     double
     energy_of(const unsigned int m, const double *w) const
     {
-      return physics::material_state(materials, {dim, n_materials}, m, w)
-        .internal_energy;
+      return physics::material_state(materials, layout(), m, w).internal_energy;
     }
 
     /// rho_k and e_k of each material at the points (guarded divisions).
@@ -565,7 +745,8 @@ namespace regolith::physics
           for (unsigned int m = 0; m < n_materials; ++m)
             count += thermo.present[m][q];
           const Number rho_e =
-            specific_internal_energy<dim>(w_q) * w_q[State::density];
+            specific_internal_energy<dim>(w_q) * w_q[State::density] -
+            stored_energy(w_q);
           Number floor = Number();
           for (unsigned int m = 0; m < n_materials; ++m)
             floor += std::max(w_q[first_partial_density + m], Number()) *
@@ -627,6 +808,52 @@ namespace regolith::physics
             }
           p[q]        = sum / a;
           thermo.p[q] = p[q];
+        }
+    }
+
+    /// thermo.deviator: sum_k a_k G_k dev(B'e_k) over the present materials
+    /// with strength (in-plane components).
+    template <typename Values>
+    void
+    stress_deviator(const unsigned int n,
+                    const Values      &w,
+                    Thermodynamics    &thermo) const
+    {
+      for (unsigned int q = 0; q < n; ++q)
+        {
+          const StateTensor w_q = w(q);
+          Gradient          s;
+          for (unsigned int m = 0; m < n_materials; ++m)
+            if (materials.shear_modulus(m) > 0.)
+              {
+                const unsigned int h = first_history + m * n_history;
+                const Number       mass =
+                  std::max(w_q[first_partial_density + m], Number(1e-300));
+                // a_k G_k / m_k, 0 where m is absent.
+                const Number factor =
+                  dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
+                    thermo.present[m][q],
+                    Number(1.),
+                    w_q[first_volume_fraction + m] *
+                      Number(materials.shear_modulus(m)) / mass,
+                    Number());
+                const Number third =
+                  Number(1. / 3.) * (w_q[h] + w_q[h + 1] + w_q[h + 2]);
+                for (unsigned int j = 0; j < n_distortion; ++j)
+                  {
+                    const unsigned int a = distortion_row(j),
+                                       b = distortion_column(j);
+                    if (a < dim && b < dim)
+                      {
+                        const Number d =
+                          factor * (w_q[h + j] - (a == b ? third : Number()));
+                        s[a][b] += d;
+                        if (a != b)
+                          s[b][a] += d;
+                      }
+                  }
+              }
+          thermo.deviator[q] = s;
         }
     }
 

@@ -64,11 +64,20 @@ namespace regolith::problem
       return materials;
     }
 
-    /// Components of the system: dim + 2 + 3 N.
+    /// Where the system keeps each material's quantities (with strength:
+    /// its distortion and plastic strain too).
+    physics::MultiMaterialLayout
+    layout() const
+    {
+      return {dim, n_materials(), materials.has_strength()};
+    }
+
+    /// Components of the system: dim + 2 + 3 N, with strength N (n_B + 1)
+    /// more (physics::MultiMaterialLayout).
     unsigned int
     n_components() const
     {
-      return dim + 2 + 3 * n_materials();
+      return layout().n_components();
     }
 
     /**
