@@ -31,6 +31,7 @@
 #include <functional>
 
 #include "multimaterial_common.h"
+#include "solid_common.h"
 
 namespace
 {
@@ -108,109 +109,6 @@ end
 )";
   }
 
-  /// Root of f in [a, b] by bisection (f(a), f(b) of opposite signs).
-  double
-  bisect(const std::function<double(double)> &f, double a, double b)
-  {
-    const bool fa = f(a) > 0.;
-    for (unsigned int k = 0; k < 200; ++k)
-      {
-        const double c              = 0.5 * (a + b);
-        ((f(c) > 0.) == fa ? a : b) = c;
-      }
-    return 0.5 * (a + b);
-  }
-
-  /// A uniaxial-strain state: density, total specific energy (with the
-  /// stored part), normal stress sigma_xx (tension positive), pressure.
-  struct UniaxialState
-  {
-    double rho, e, sigma, p;
-  };
-
-  struct Exact
-  {
-    UniaxialState yield, plastic;
-    double        u_y, elastic_speed, plastic_speed;
-  };
-
-  /// Rankine-Hugoniot states of the piston problem for our EOS and model.
-  Exact
-  exact_solution(const regolith::eos::EquationOfState &eos,
-                 const double                          rho0,
-                 const double                          G,
-                 const double                          Y,
-                 const double                          u_piston)
-  {
-    // Stress and stored energy per volume of a state on the elastic branch
-    // (l = rho0/rho) or on the yield surface (plastic).
-    const auto deviator =
-      [&](const double rho, const bool plastic, double &s_xx, double &W) {
-        if (!plastic)
-          {
-            const double l  = rho0 / rho;
-            const double bx = std::pow(l, 4. / 3.), by = std::pow(l, -2. / 3.);
-            s_xx = G * 2. / 3. * (bx - by);
-            W    = 0.5 * G * (bx + 2. * by - 3.);
-            return;
-          }
-        const double y    = Y / G;
-        const double beta = bisect(
-          [&](const double b) {
-            return (b - 2. * y / 3.) * (b + y / 3.) * (b + y / 3.) - 1.;
-          },
-          0.5,
-          2.);
-        s_xx = -2. / 3. * Y;
-        W    = 1.5 * G * (beta - 1.);
-      };
-    // The state at density rho behind a jump from (rho1, e1, sigma1):
-    // e from the energy condition e - e1 = -(sigma + sigma1)/2 (1/rho1 -
-    // 1/rho) by fixed-point iteration.
-    const auto behind =
-      [&](const UniaxialState &ahead, const double rho, const bool plastic) {
-        double s_xx, W;
-        deviator(rho, plastic, s_xx, W);
-        UniaxialState s{rho, ahead.e, 0., 0.};
-        for (unsigned int it = 0; it < 100; ++it)
-          {
-            s.p     = eos.pressure(rho, s.e - W / rho);
-            s.sigma = -s.p + s_xx;
-            s.e     = ahead.e -
-                  0.5 * (s.sigma + ahead.sigma) * (1. / ahead.rho - 1. / rho);
-          }
-        return s;
-      };
-    Exact               x;
-    const UniaxialState rest{rho0, 0., 0., 0.};
-    // Elastic limit: G (l^-2/3 - l^4/3) = Y.
-    const double l_y = bisect(
-      [&](const double l) {
-        return G * (std::pow(l, -2. / 3.) - std::pow(l, 4. / 3.)) - Y;
-      },
-      0.9,
-      1.);
-    x.yield = behind(rest, rho0 / l_y, false);
-    // Mass and momentum: rho0 D = rho (D - u), -sigma = rho0 D u.
-    x.elastic_speed =
-      std::sqrt(-x.yield.sigma / (rho0 * (1. - rho0 / x.yield.rho)));
-    x.u_y = -x.yield.sigma / (rho0 * x.elastic_speed);
-    // Plastic wave to u = u_piston: the density at which the momentum
-    // condition sigma1 - sigma2 = m (u2 - u1), m = rho1 rho2 (u2 - u1) /
-    // (rho2 - rho1), holds.
-    const auto residual = [&](const double rho2) {
-      const UniaxialState s  = behind(x.yield, rho2, true);
-      const double        du = u_piston - x.u_y;
-      const double        m  = x.yield.rho * rho2 * du / (rho2 - x.yield.rho);
-      return x.yield.sigma - s.sigma - m * du;
-    };
-    const double rho2 = bisect(residual, x.yield.rho * 1.0001, 1.1 * rho0);
-    x.plastic         = behind(x.yield, rho2, true);
-    const double m =
-      x.yield.rho * rho2 * (u_piston - x.u_y) / (rho2 - x.yield.rho);
-    x.plastic_speed = x.u_y + m / x.yield.rho;
-    return x;
-  }
 
 
   /// What the DG run on @p cells cells gives.
@@ -222,10 +120,10 @@ end
   };
 
   Measured
-  measure(const unsigned int cells,
-          const Exact       &x,
-          const double       u_piston,
-          const double       t)
+  measure(const unsigned int       cells,
+          const solid_test::Exact &x,
+          const double             u_piston,
+          const double             t)
   {
     Measured r;
     r.status         = multimaterial_test::run(prm_text(cells), &r.log);
@@ -271,9 +169,10 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const auto   eos      = multimaterial_test::make_eos(aluminium_eos);
-  const double u_piston = 100., t = 1e-4;
-  const Exact  x = exact_solution(*eos, 2790., 28.6e9, 0.26e9, u_piston);
+  const auto              eos = multimaterial_test::make_eos(aluminium_eos);
+  const double            u_piston = 100., t = 1e-4;
+  const solid_test::Exact x =
+    solid_test::piston_solution(*eos, 2790., 28.6e9, 0.26e9, u_piston);
 
   const auto near = [](const double a, const double b, const double tol) {
     return std::abs(a / b - 1.) < tol;

@@ -469,7 +469,8 @@ namespace regolith::drivers
           comm,
           checkpoints.resuming() ? checkpoints.resumed_state().statistics_size :
                                    0,
-          regions.material_list().names);
+          regions.material_list().names,
+          regions.material_list().has_strength());
       }
 
     std::vector<std::string> statistics_lines;
@@ -679,7 +680,8 @@ namespace regolith::drivers
                                                    problem.periodic,
                                                    degree,
                                                    comm,
-                                                   false);
+                                                   false,
+                                                   n_components());
             dg::VectorType              loaded;
             auto loaded_tria = load_checkpoint(checkpoint, loaded);
             op->reinit(mapping, dof_handler);

@@ -62,7 +62,10 @@ namespace regolith::eos
       rho0,
       0.,
       0.5,
-      1. / (1. - 0.9 / s));
+      // To 1 - s eta = 0.1 short of the Hugoniot's singularity; a weak
+      // slope (s < 1.08, e.g. a linear Us = c0 material) has it beyond
+      // 6 rho0.
+      s > 1.08 ? 1. / (1. - 0.9 / s) : 6.);
   }
 
 

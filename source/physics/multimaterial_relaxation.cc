@@ -656,20 +656,20 @@ namespace regolith::physics
       }
     for (unsigned int m = 0; m < n_materials; ++m)
       {
-        const unsigned int h          = first_history + m * n_history;
-        const double       G          = materials.shear_modulus(m);
-        const double       a_resolved = resolved_fraction_of(materials, m);
-        unsigned int       count      = 0;
+        const unsigned int h     = first_history + m * n_history;
+        const double       G     = materials.shear_modulus(m);
+        unsigned int       count = 0;
         for (unsigned int q = 0; q < n; ++q)
           for (unsigned int v = 0; v < n_simd_lanes; ++v)
             {
-              const double a_k   = w[q][first_volume_fraction + m][v];
-              const double mass  = w[q][first_partial_density + m][v];
-              const bool   solid = G > 0. && a_k >= a_resolved && mass > 0.;
+              const double a_k  = w[q][first_volume_fraction + m][v];
+              const double mass = w[q][first_partial_density + m][v];
+              const bool   solid =
+                mass > 0. && materials.carries_stress(m, a_k, mass);
               if (!solid)
                 {
-                  // A fluid, or a solid unresolved here: stress-free
-                  // (B'e = I per mass), its plastic strain kept.
+                  // A fluid, or a solid unresolved or fragmented here:
+                  // stress-free (B'e = I per mass), its plastic strain kept.
                   for (unsigned int j = 0; j < n_distortion; ++j)
                     w[q][h + j][v] = distortion_row(j) == distortion_column(j) ?
                                        std::max(mass, 0.) :

@@ -21,9 +21,7 @@ namespace regolith::physics
     double
     resolved_fraction_of(const MaterialList &materials, const unsigned int m)
     {
-      return materials.eos[m]->is_condensed() ?
-               std::max(materials.resolved_fraction(), 1e-4) :
-               materials.resolved_fraction();
+      return materials.resolved_fraction(m);
     }
   } // namespace detail
 
@@ -207,11 +205,18 @@ namespace regolith::physics
                 Number(1.),
                 thermo.c_k[m][q],
                 Number(0.));
-            // With strength, the longitudinal speed c_L^2 = c^2 + 4G/(3 rho).
+            // With strength, the longitudinal speed c_L^2 = c^2 + 4G/(3 rho)
+            // where the solid carries stress (MaterialList::carries_stress():
+            // not below its fragment density).
             const Number c_l2 =
               materials.shear_modulus(m) > 0. ?
-                c_k * c_k + Number(4. / 3. * materials.shear_modulus(m)) /
-                              thermo.rho_k[m][q] :
+                c_k * c_k + dealii::compare_and_apply_mask<
+                              dealii::SIMDComparison::greater_than_or_equal>(
+                              thermo.rho_k[m][q],
+                              Number(materials.fragment_densities[m]),
+                              Number(4. / 3. * materials.shear_modulus(m)) /
+                                thermo.rho_k[m][q],
+                              Number()) :
                 c_k * c_k;
             c2 += dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
               c_k,

@@ -10,8 +10,10 @@ namespace regolith::postprocess
   StatisticsFile<dim>::StatisticsFile(const std::string   &file_name,
                                       MPI_Comm             comm,
                                       const std::uintmax_t resume_size,
-                                      const std::vector<std::string> &materials)
+                                      const std::vector<std::string> &materials,
+                                      const bool                      strength)
     : n_materials(materials.size())
+    , strength(strength)
     , file_name(file_name)
   {
     if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
@@ -33,6 +35,11 @@ namespace regolith::postprocess
            "min_density,max_density,min_pressure,max_pressure,n_cells";
     for (const auto &name : materials)
       out << ",mass_" << name << ",volume_" << name;
+    // With strength: the mass integral of each material's plastic strain
+    // (over its mass: the mass-weighted mean plastic strain).
+    if (strength)
+      for (const auto &name : materials)
+        out << ",plastic_strain_mass_" << name;
     out << '\n';
     out.precision(12);
   }
@@ -54,10 +61,20 @@ namespace regolith::postprocess
         << s.min_pressure << ',' << s.max_pressure << ',' << n_cells;
     // Layout of physics::MultiMaterialLayout: partial densities, energies,
     // volume fractions after the dim + 2 mixture components.
-    if (s.component_integrals.size() == dim + 2 + 3 * n_materials)
+    // With strength, then per material its history (physics::
+    // MultiMaterialLayout), a_k rho_k eps_p the last of it.
+    const unsigned int fluid = dim + 2 + 3 * n_materials;
+    if (s.component_integrals.size() >= fluid)
       for (unsigned int m = 0; m < n_materials; ++m)
         out << ',' << s.component_integrals[dim + 2 + m] << ','
             << s.component_integrals[dim + 2 + 2 * n_materials + m];
+    if (strength && n_materials > 0 && s.component_integrals.size() > fluid)
+      {
+        const unsigned int n_history =
+          (s.component_integrals.size() - fluid) / n_materials;
+        for (unsigned int m = 0; m < n_materials; ++m)
+          out << ',' << s.component_integrals[fluid + (m + 1) * n_history - 1];
+      }
     out << std::endl;
   }
 

@@ -121,10 +121,19 @@ namespace regolith::physics
                          [](const double e) { return e > 0.; });
     }
 
-    /// Fills energy_floor() from the equations of state.
+    /// Fills energy_floor() (and resolved_fraction(m)) from the equations
+    /// of state.
     void
     set_energy_floors()
     {
+      resolved_fractions.clear();
+      fragment_densities.clear();
+      for (unsigned int m = 0; m < eos.size(); ++m)
+        {
+          resolved_fractions.push_back(resolved_fraction(m));
+          fragment_densities.push_back(eos[m]->reference_density() /
+                                       trace_density_ratio);
+        }
       energy_floors.clear();
       for (const auto &model : eos)
         energy_floors.push_back(
@@ -162,6 +171,50 @@ namespace regolith::physics
     resolved_fraction() const
     {
       return 100. * present_fraction();
+    }
+
+    /// Volume fraction from which material @p m's density, energy and
+    /// distortion are its own: resolved_fraction(), for a condensed material
+    /// at least 1e-4 (below, a solid or liquid is a spray whose m_k / a_k is
+    /// a ratio of small polynomials; the 2D impact stopped on regolith at
+    /// 1.9e-5 of a gas cell's volume and 99.7 % of its mass at 7.5 rho0).
+    /// A solid below it is held stress-free.
+    double
+    resolved_fraction(const unsigned int m) const
+    {
+      if (m < resolved_fractions.size())
+        return resolved_fractions[m];
+      return eos[m]->is_condensed() ? std::max(resolved_fraction(), 1e-4) :
+                                      resolved_fraction();
+    }
+
+    /// resolved_fraction(m) of every material, kept by set_energy_floors()
+    /// (no virtual call per point).
+    std::vector<double> resolved_fractions;
+
+    /// The density below which a solid is fragmented and carries no stress:
+    /// rho0 / r of its EOS (r = trace_density_ratio, Multi-material/Trace
+    /// density ratio). Kept by set_energy_floors().
+    std::vector<double> fragment_densities;
+
+    /**
+     * Whether material m with volume fraction @p a and partial density
+     * @p mass carries stress: a solid (shear_modulus(m) > 0), resolved
+     * (a >= resolved_fraction(m): below it, its distortion is a ratio of
+     * small numbers), and not expanded below fragment_densities[m] (the
+     * seed's regolith carries no tension; a point of a polynomial across a
+     * free surface can hold a solid at 1e-4 rho0, whose shear wave speed
+     * sqrt(4G/(3 rho)) would set the time step).
+     */
+    bool
+    carries_stress(const unsigned int m,
+                   const double       a,
+                   const double       mass) const
+    {
+      return shear_modulus(m) > 0. && a >= resolved_fraction(m) &&
+             mass >= a * (m < fragment_densities.size() ?
+                            fragment_densities[m] :
+                            eos[m]->reference_density() / trace_density_ratio);
     }
   };
 
@@ -245,7 +298,8 @@ namespace regolith::physics
    * (G_k/2)(tr B'e_k - 3) (the neo-Hookean energy of material::VonMises),
    * over the materials with strength and a positive mass; 0 without
    * strength. The material energies a_k rho_k e_k are thermodynamic (the
-   * EOS's); rho E holds this besides them and the kinetic energy.
+   * EOS's); rho E holds this besides them and the kinetic energy. Only
+   * solids that carry stress (MaterialList::carries_stress()) hold it.
    */
   inline double
   stored_elastic_energy(const MaterialList        &materials,
@@ -259,7 +313,7 @@ namespace regolith::physics
       {
         const double mass = w[layout.partial_density(m)];
         const double G    = materials.shear_modulus(m);
-        if (G > 0. && mass > 0.)
+        if (materials.carries_stress(m, w[layout.volume_fraction(m)], mass))
           W += w[layout.volume_fraction(m)] * 0.5 * G *
                ((w[layout.distortion(m, 0)] + w[layout.distortion(m, 1)] +
                  w[layout.distortion(m, 2)]) /
@@ -274,7 +328,8 @@ namespace regolith::physics
    * The stress deviator G_m dev(B'e_m) of material @p m at @p w (3 x 3,
    * tension positive) into @p s, and its von Mises equivalent sqrt(3/2)|s|
    * returned; zero for a fluid, a material without mass, or without
-   * strength in the layout.
+   * strength in the layout, or one that carries no stress
+   * (MaterialList::carries_stress()).
    */
   inline double
   material_deviator(const MaterialList        &materials,
@@ -288,7 +343,8 @@ namespace regolith::physics
         v = 0.;
     const double mass = w[layout.partial_density(m)];
     const double G    = materials.shear_modulus(m);
-    if (!layout.strength || !(G > 0.) || !(mass > 0.))
+    if (!layout.strength || !(mass > 0.) ||
+        !materials.carries_stress(m, w[layout.volume_fraction(m)], mass))
       return 0.;
     for (unsigned int j = 0; j < n_distortion_components(layout.dim); ++j)
       s[distortion_row(j)][distortion_column(j)] =

@@ -314,6 +314,18 @@ namespace regolith::physics
         }
     }
 
+    /// >= 0 where solid m carries stress at @p w
+    /// (MaterialList::carries_stress(), for all lanes): the smaller of
+    /// a_k - a_resolved and m_k - a_k rho_fragment.
+    Number
+    stress_margin(const unsigned int m, const StateTensor &w) const
+    {
+      const Number a = w[first_volume_fraction + m];
+      return std::min(a - Number(materials.resolved_fraction(m)),
+                      w[first_partial_density + m] -
+                        a * Number(materials.fragment_densities[m]));
+    }
+
     /// Stored elastic energy per unit volume (physics::stored_elastic_energy())
     /// at a point, 0 without strength.
     Number
@@ -324,13 +336,14 @@ namespace regolith::physics
         for (unsigned int m = 0; m < n_materials; ++m)
           if (materials.shear_modulus(m) > 0.)
             {
+              // Where m carries stress (physics::stored_elastic_energy()).
               const unsigned int h = first_history + m * n_history;
               const Number       mass =
                 std::max(w[first_partial_density + m], Number(1e-300));
               W += dealii::compare_and_apply_mask<
-                dealii::SIMDComparison::greater_than>(
-                w[first_partial_density + m],
-                Number(0.),
+                dealii::SIMDComparison::greater_than_or_equal>(
+                stress_margin(m, w),
+                Number(),
                 w[first_volume_fraction + m] *
                   Number(0.5 * materials.shear_modulus(m)) *
                   ((w[h] + w[h + 1] + w[h + 2]) / mass - Number(3.)),
@@ -811,8 +824,8 @@ namespace regolith::physics
         }
     }
 
-    /// thermo.deviator: sum_k a_k G_k dev(B'e_k) over the present materials
-    /// with strength (in-plane components).
+    /// thermo.deviator: sum_k a_k G_k dev(B'e_k) over the resolved
+    /// materials with strength (in-plane components; see stored_energy()).
     template <typename Values>
     void
     stress_deviator(const unsigned int n,
@@ -829,14 +842,14 @@ namespace regolith::physics
                 const unsigned int h = first_history + m * n_history;
                 const Number       mass =
                   std::max(w_q[first_partial_density + m], Number(1e-300));
-                // a_k G_k / m_k, 0 where m is absent.
-                const Number factor =
-                  dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
-                    thermo.present[m][q],
-                    Number(1.),
-                    w_q[first_volume_fraction + m] *
-                      Number(materials.shear_modulus(m)) / mass,
-                    Number());
+                // a_k G_k / m_k where m carries stress, else 0.
+                const Number factor = dealii::compare_and_apply_mask<
+                  dealii::SIMDComparison::greater_than_or_equal>(
+                  stress_margin(m, w_q),
+                  Number(),
+                  w_q[first_volume_fraction + m] *
+                    Number(materials.shear_modulus(m)) / mass,
+                  Number());
                 const Number third =
                   Number(1. / 3.) * (w_q[h] + w_q[h + 1] + w_q[h + 2]);
                 for (unsigned int j = 0; j < n_distortion; ++j)

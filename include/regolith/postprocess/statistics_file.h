@@ -30,7 +30,8 @@ namespace regolith::postprocess
     StatisticsFile(const std::string              &file_name,
                    MPI_Comm                        comm,
                    std::uintmax_t                  resume_size = 0,
-                   const std::vector<std::string> &materials   = {});
+                   const std::vector<std::string> &materials   = {},
+                   bool                            strength    = false);
 
     void
     write(unsigned int                      step,
@@ -46,6 +47,7 @@ namespace regolith::postprocess
 
   private:
     unsigned int  n_materials = 0;
+    bool          strength    = false;
     std::string   file_name;
     std::ofstream out;
   };
