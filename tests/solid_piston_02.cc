@@ -115,7 +115,6 @@ end
         << case_text
         << "subsection Output\n  set Output directory = " << directory
         << "\n  set Screen output = quiet\n  set Write fields = false\n"
-           "  set Report = conservation\n"
            "  subsection Line probe\n    set Number of points = 2001\n"
            "    set Start point = 0, 0.015625\n"
            "    set End point = 1, 0.015625\n  end\nend\n"
