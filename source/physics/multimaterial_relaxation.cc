@@ -664,8 +664,13 @@ namespace regolith::physics
             {
               const double a_k  = w[q][first_volume_fraction + m][v];
               const double mass = w[q][first_partial_density + m][v];
-              const bool   solid =
-                mass > 0. && materials.carries_stress(m, a_k, mass);
+              dealii::SymmetricTensor<2, 3> B;
+              for (unsigned int j = 0; j < n_distortion; ++j)
+                B[distortion_row(j)][distortion_column(j)] =
+                  w[q][h + j][v] / mass;
+              const bool solid = mass > 0. &&
+                                 materials.carries_stress(m, a_k, mass) &&
+                                 dealii::determinant(B) > 0.;
               if (!solid)
                 {
                   // A fluid, or a solid unresolved or fragmented here:
@@ -676,16 +681,17 @@ namespace regolith::physics
                                        0.;
                   continue;
                 }
-              material::PointState         &state = states[count];
-              dealii::SymmetricTensor<2, 3> B;
-              for (unsigned int j = 0; j < n_distortion; ++j)
-                B[distortion_row(j)][distortion_column(j)] =
-                  w[q][h + j][v] / mass;
-              state.distortion     = B;
-              state.plastic_strain = w[q][h + n_distortion][v] / mass;
-              rho[count]           = mass / a_k;
-              W[count]             = 0.5 * G * (dealii::trace(B) - 3.);
-              e[count]             = w[q][first_partial_energy + m][v] / mass +
+              material::PointState &state = states[count];
+              state.distortion            = B;
+              state.plastic_strain        = w[q][h + n_distortion][v] / mass;
+              rho[count]                  = mass / a_k;
+              // The isochoric stored energy (physics::
+              // distortion_determinant()): restoring det B'e = 1 below
+              // releases nothing.
+              W[count] =
+                0.5 * G *
+                (dealii::trace(B) / std::cbrt(dealii::determinant(B)) - 3.);
+              e[count] = w[q][first_partial_energy + m][v] / mass +
                          W[count] / rho[count];
               state.density         = rho[count];
               state.internal_energy = e[count];

@@ -223,7 +223,11 @@ namespace regolith::postprocess
               }
             if (layout.strength)
               {
-                double              sigma_xx = -p, deviator[3][3];
+                // The mixture's sigma_xx: -p + G sum_k a_k s_k,xx / G_k
+                // (Reuss, paper A6b).
+                double       sigma_xx = -p, deviator[3][3];
+                const double G_mix =
+                  physics::mixture_shear_modulus(*materials, layout, w.data());
                 std::vector<double> equivalent(n_materials);
                 for (unsigned int m = 0; m < n_materials; ++m)
                   {
@@ -232,9 +236,9 @@ namespace regolith::postprocess
                                                                m,
                                                                w.data(),
                                                                deviator);
-                    if (w[layout.volume_fraction(m)] >=
-                        materials->present_fraction())
-                      sigma_xx += w[layout.volume_fraction(m)] * deviator[0][0];
+                    if (equivalent[m] > 0.)
+                      sigma_xx += w[layout.volume_fraction(m)] * G_mix /
+                                  materials->shear_modulus(m) * deviator[0][0];
                   }
                 out << ',' << sigma_xx;
                 for (unsigned int m = 0; m < n_materials; ++m)

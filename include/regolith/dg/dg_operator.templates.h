@@ -771,14 +771,30 @@ namespace regolith::dg
     if constexpr (System::has_strength)
       {
         // Local Lax-Friedrichs (the constructor allows no other) with the
-        // longitudinal speeds: the mean of both sides' stress fluxes, and
-        // the non-conservative products with L = (u* - u) (x) n, u* the
-        // mean velocity (whose normal part is LLF's unit scalar flux).
-        const auto  u_m    = physics::velocity<dim>(w_m);
-        const auto  u_p    = physics::velocity<dim>(w_p);
-        const auto &s_m    = thermo_m.deviator[q];
-        const auto &s_p    = thermo_p.deviator[q];
-        const auto  u_star = Number(0.5) * (u_m + u_p);
+        // longitudinal speeds: the mean of both sides' stress fluxes. The
+        // volume fractions and energies see the mean velocity (the normal
+        // part of LLF's unit scalar flux, so that uniform fractions stay
+        // uniform); the stretching of B'e, L = (u* - u) (x) n, sees the
+        // contact velocity of the acoustic Riemann problem,
+        // u* = (Z- u- + Z+ u+ + (sigma+ - sigma-) n) / (Z- + Z+), Z = rho c_L
+        // (Toro 2009, sec. 9.3): a solid against a light gas is strained by
+        // its own motion, not by the gas's.
+        const auto                     u_m    = physics::velocity<dim>(w_m);
+        const auto                     u_p    = physics::velocity<dim>(w_p);
+        const auto                    &s_m    = thermo_m.deviator[q];
+        const auto                    &s_p    = thermo_p.deviator[q];
+        const Number                   z_m    = w_m[State::density] * c_m[q];
+        const Number                   z_p    = w_p[State::density] * c_p[q];
+        const Number                   z_inv  = Number(1.) / (z_m + z_p);
+        const auto                     u_mean = Number(0.5) * (u_m + u_p);
+        dealii::Tensor<1, dim, Number> u_star;
+        for (unsigned int e = 0; e < dim; ++e)
+          {
+            Number traction_jump = (p_m[q] - p_p[q]) * normal[e];
+            for (unsigned int d = 0; d < dim; ++d)
+              traction_jump += (s_p[e][d] - s_m[e][d]) * normal[d];
+            u_star[e] = (z_m * u_m[e] + z_p * u_p[e] + traction_jump) * z_inv;
+          }
         for (unsigned int e = 0; e < dim; ++e)
           {
             Number traction = Number(), power = Number();
@@ -798,8 +814,16 @@ namespace regolith::dg
               jump_p[i][j] = (u_star[i] - u_p[i]) * normal[j];
             }
         submit(q,
-               flux - system.nonconservative_product(w_m, thermo_m, q, jump_m),
-               flux - system.nonconservative_product(w_p, thermo_p, q, jump_p));
+               flux - system.nonconservative_product(w_m,
+                                                     thermo_m,
+                                                     q,
+                                                     jump_m,
+                                                     (u_mean - u_m) * normal),
+               flux - system.nonconservative_product(w_p,
+                                                     thermo_p,
+                                                     q,
+                                                     jump_p,
+                                                     (u_mean - u_p) * normal));
       }
     else if constexpr (System::has_nonconservative_terms)
       {

@@ -240,6 +240,28 @@ namespace regolith::physics
   }
 
   /**
+   * det H of the symmetric distortion H (components xx, yy, zz, xy, xz, yz,
+   * the first @p n of them; the missing ones zero). The isochoric part of
+   * B'e = H / m is H / (det H)^(1/3), whatever the mass m: the stored
+   * energy and the stress are taken from it (the isochoric neo-Hookean
+   * form, Simo & Hughes 1998, sec. 9.2), so that an error in det B'e (the
+   * DG polynomials of H and m are separate) holds no energy.
+   */
+  template <typename T>
+  inline T
+  distortion_determinant(const T *H, const unsigned int n)
+  {
+    if (n == 3)
+      return H[0] * H[1] * H[2];
+    if (n == 4)
+      return H[2] * (H[0] * H[1] - H[3] * H[3]);
+    return H[0] * (H[1] * H[2] - H[5] * H[5]) -
+           H[3] * (H[3] * H[2] - H[5] * H[4]) +
+           H[4] * (H[3] * H[5] - H[1] * H[4]);
+  }
+
+
+  /**
    * Where the quantities of material m sit in the state of the
    * multi-material system with n materials in dimension dim
    * (MultiMaterialSystem): after (rho, rho u, rho E) come the n partial
@@ -314,13 +336,48 @@ namespace regolith::physics
         const double mass = w[layout.partial_density(m)];
         const double G    = materials.shear_modulus(m);
         if (materials.carries_stress(m, w[layout.volume_fraction(m)], mass))
-          W += w[layout.volume_fraction(m)] * 0.5 * G *
-               ((w[layout.distortion(m, 0)] + w[layout.distortion(m, 1)] +
-                 w[layout.distortion(m, 2)]) /
-                  mass -
-                3.);
+          {
+            const unsigned int n = n_distortion_components(layout.dim);
+            const double       det =
+              distortion_determinant(w + layout.distortion(m, 0), n);
+            if (!(det > 0.))
+              continue;
+            W += w[layout.volume_fraction(m)] * 0.5 * G *
+                 ((w[layout.distortion(m, 0)] + w[layout.distortion(m, 1)] +
+                   w[layout.distortion(m, 2)]) /
+                    std::cbrt(det) -
+                  3.);
+          }
       }
     return W;
+  }
+
+
+  /**
+   * The Reuss mean shear modulus of the mixture at @p w (paper A6b, as
+   * MultiMaterialSystem::stress_deviator()): 1/G = sum_k a_k/G_k over the
+   * solids that carry stress; 0 where a material without shear stiffness
+   * (a fluid, a fragmented solid) has a volume fraction of at least
+   * @p softening_fraction.
+   */
+  inline double
+  mixture_shear_modulus(const MaterialList        &materials,
+                        const MultiMaterialLayout &layout,
+                        const double              *w,
+                        const double               softening_fraction = 1e-4)
+  {
+    double compliance = 0.;
+    for (unsigned int m = 0; m < layout.n_materials; ++m)
+      {
+        const double a = w[layout.volume_fraction(m)];
+        if (materials.carries_stress(m, a, w[layout.partial_density(m)]))
+          compliance += a / materials.shear_modulus(m);
+        else if (a >= softening_fraction &&
+                 (materials.shear_modulus(m) == 0. ||
+                  a >= materials.resolved_fraction(m)))
+          return 0.;
+      }
+    return compliance > 0. ? 1. / compliance : 0.;
   }
 
 
@@ -346,10 +403,14 @@ namespace regolith::physics
     if (!layout.strength || !(mass > 0.) ||
         !materials.carries_stress(m, w[layout.volume_fraction(m)], mass))
       return 0.;
-    for (unsigned int j = 0; j < n_distortion_components(layout.dim); ++j)
+    const unsigned int n = n_distortion_components(layout.dim);
+    const double det = distortion_determinant(w + layout.distortion(m, 0), n);
+    if (!(det > 0.))
+      return 0.;
+    for (unsigned int j = 0; j < n; ++j)
       s[distortion_row(j)][distortion_column(j)] =
         s[distortion_column(j)][distortion_row(j)] =
-          G * w[layout.distortion(m, j)] / mass;
+          G * w[layout.distortion(m, j)] / std::cbrt(det);
     const double third = (s[0][0] + s[1][1] + s[2][2]) / 3.;
     double       norm2 = 0.;
     for (unsigned int i = 0; i < 3; ++i)

@@ -104,9 +104,12 @@ namespace regolith::physics
       /// fraction, and 1 where it is present (a_k >= present_fraction()).
       std::array<dealii::AlignedVector<Number>, n_materials> rho_k, e_k, p_k,
         c_k, y_k, present;
-      /// With strength: the mixture's stress deviator sum_k a_k G_k dev(B'e)
-      /// in the plane of the run (paper A6).
-      dealii::AlignedVector<Gradient> deviator;
+      /// With strength: the mixture's stress deviator G sum_k a_k dev(B'e_k)
+      /// in the plane of the run, G the Reuss mean (paper A6b), and per
+      /// material the share G/G_k of the velocity gradient that distorts it
+      /// (stress_deviator()).
+      dealii::AlignedVector<Gradient>                        deviator;
+      std::array<dealii::AlignedVector<Number>, n_materials> distortion_rate;
 
       void
       resize(const unsigned int n)
@@ -115,7 +118,11 @@ namespace regolith::physics
         e.resize(n);
         p.resize(n);
         if (strength_)
-          deviator.resize(n);
+          {
+            deviator.resize(n);
+            for (auto &v : distortion_rate)
+              v.resize(n);
+          }
         for (unsigned int m = 0; m < n_materials; ++m)
           for (auto *v :
                {&rho_k[m], &e_k[m], &p_k[m], &c_k[m], &y_k[m], &present[m]})
@@ -227,7 +234,8 @@ namespace regolith::physics
      * the volume fractions and energies as nonconservative_coefficients(),
      * and the stretching of paper eq. (7), L H + H L^T - 2/3 (I:L) H, on
      * each H = a_k rho_k B'e (in-plane L; zz, xz, yz stretched by the
-     * in-plane parts only).
+     * in-plane parts only), with material k's share of L (G/G_k of paper
+     * A6b, thermo.distortion_rate).
      */
     StateTensor
     nonconservative_product(const StateTensor    &w,
@@ -235,8 +243,22 @@ namespace regolith::physics
                             const unsigned int    q,
                             const Gradient       &L) const
     {
+      return nonconservative_product(w, thermo, q, L, dealii::trace(L));
+    }
+
+    /// As above, with the volume fractions and energies driven by the
+    /// divergence @p fraction_divergence instead of I:L (faces: the mean
+    /// velocity's, while L comes from the contact velocity).
+    StateTensor
+    nonconservative_product(const StateTensor    &w,
+                            const Thermodynamics &thermo,
+                            const unsigned int    q,
+                            const Gradient       &L,
+                            const Number          fraction_divergence) const
+    {
       const Number div = dealii::trace(L);
-      StateTensor  s   = nonconservative_coefficients(w, thermo, q) * div;
+      StateTensor  s =
+        nonconservative_coefficients(w, thermo, q) * fraction_divergence;
       for (unsigned int m = 0; m < n_materials; ++m)
         {
           Number H[3][3] = {};
@@ -256,7 +278,8 @@ namespace regolith::physics
                   if (b < dim)
                     r += H[a][c] * L[b][c];
                 }
-              s[first_history + m * n_history + j] = r;
+              s[first_history + m * n_history + j] =
+                thermo.distortion_rate[m][q] * r;
             }
         }
       return s;
@@ -326,6 +349,19 @@ namespace regolith::physics
                         a * Number(materials.fragment_densities[m]));
     }
 
+    /// (det H)^(-1/3) of material m's H = a_k rho_k B'e at @p w: H times it
+    /// is the isochoric B'e (physics::distortion_determinant()).
+    Number
+    isochoric_scale(const StateTensor &w, const unsigned int m) const
+    {
+      Number H[n_distortion];
+      for (unsigned int j = 0; j < n_distortion; ++j)
+        H[j] = w[first_history + m * n_history + j];
+      return std::pow(std::max(distortion_determinant(H, n_distortion),
+                               Number(1e-300)),
+                      -1. / 3.);
+    }
+
     /// Stored elastic energy per unit volume (physics::stored_elastic_energy())
     /// at a point, 0 without strength.
     Number
@@ -338,15 +374,14 @@ namespace regolith::physics
             {
               // Where m carries stress (physics::stored_elastic_energy()).
               const unsigned int h = first_history + m * n_history;
-              const Number       mass =
-                std::max(w[first_partial_density + m], Number(1e-300));
               W += dealii::compare_and_apply_mask<
                 dealii::SIMDComparison::greater_than_or_equal>(
                 stress_margin(m, w),
                 Number(),
                 w[first_volume_fraction + m] *
                   Number(0.5 * materials.shear_modulus(m)) *
-                  ((w[h] + w[h + 1] + w[h + 2]) / mass - Number(3.)),
+                  ((w[h] + w[h + 1] + w[h + 2]) * isochoric_scale(w, m) -
+                   Number(3.)),
                 Number());
             }
       return W;
@@ -824,8 +859,18 @@ namespace regolith::physics
         }
     }
 
-    /// thermo.deviator: sum_k a_k G_k dev(B'e_k) over the resolved
-    /// materials with strength (in-plane components; see stored_energy()).
+    /**
+     * thermo.deviator and thermo.distortion_rate by the Reuss (iso-stress)
+     * mixing of paper A6b: 1/G = sum_k a_k/G_k over the materials in the
+     * cell, s = G sum_k a_k s_k/G_k = G sum_k a_k dev(B'e_k), and material k
+     * distorted by L_k = (G/G_k) L. Then the stress power s : D equals the
+     * rate of the stored energy sum_k a_k G_k/2 (tr B'e_k - 3). A material
+     * counts from the volume fraction shear_softening_fraction; one without
+     * shear stiffness there (a fluid, a solid below its fragment density)
+     * makes G = 0: a cell cut by a free surface carries no shear stress and
+     * the gas's velocity noise does not distort the solid. Materials that
+     * do not count (traces) are not distorted.
+     */
     template <typename Values>
     void
     stress_deviator(const unsigned int n,
@@ -835,40 +880,89 @@ namespace regolith::physics
       for (unsigned int q = 0; q < n; ++q)
         {
           const StateTensor w_q = w(q);
-          Gradient          s;
+          // Reuss compliance of the solids that carry stress, and 1 where a
+          // material without shear stiffness counts.
+          Number compliance = Number(), soft = Number();
           for (unsigned int m = 0; m < n_materials; ++m)
-            if (materials.shear_modulus(m) > 0.)
-              {
-                const unsigned int h = first_history + m * n_history;
-                const Number       mass =
-                  std::max(w_q[first_partial_density + m], Number(1e-300));
-                // a_k G_k / m_k where m carries stress, else 0.
-                const Number factor = dealii::compare_and_apply_mask<
-                  dealii::SIMDComparison::greater_than_or_equal>(
-                  stress_margin(m, w_q),
-                  Number(),
-                  w_q[first_volume_fraction + m] *
-                    Number(materials.shear_modulus(m)) / mass,
-                  Number());
-                const Number third =
-                  Number(1. / 3.) * (w_q[h] + w_q[h + 1] + w_q[h + 2]);
-                for (unsigned int j = 0; j < n_distortion; ++j)
-                  {
-                    const unsigned int a = distortion_row(j),
-                                       b = distortion_column(j);
-                    if (a < dim && b < dim)
-                      {
-                        const Number d =
-                          factor * (w_q[h + j] - (a == b ? third : Number()));
-                        s[a][b] += d;
-                        if (a != b)
-                          s[b][a] += d;
-                      }
-                  }
-              }
+            {
+              // A solid that does not carry stress counts as soft only if
+              // resolved (fragmented), not as a trace.
+              const double threshold =
+                materials.shear_modulus(m) > 0. ?
+                  std::max(shear_softening_fraction,
+                           materials.resolved_fraction(m)) :
+                  shear_softening_fraction;
+              const Number a      = w_q[first_volume_fraction + m];
+              const Number counts = dealii::compare_and_apply_mask<
+                dealii::SIMDComparison::greater_than_or_equal>(a,
+                                                               Number(
+                                                                 threshold),
+                                                               Number(1.),
+                                                               Number());
+              if (materials.shear_modulus(m) > 0.)
+                {
+                  const Number carries = dealii::compare_and_apply_mask<
+                    dealii::SIMDComparison::greater_than_or_equal>(
+                    stress_margin(m, w_q),
+                    Number(),
+                    Number(1.),
+                    Number());
+                  compliance +=
+                    carries * a * Number(1. / materials.shear_modulus(m));
+                  soft = std::max(soft, counts * (Number(1.) - carries));
+                }
+              else
+                soft = std::max(soft, counts);
+            }
+          const Number G = dealii::compare_and_apply_mask<
+            dealii::SIMDComparison::greater_than>(
+            compliance * (Number(1.) - soft),
+            Number(),
+            Number(1.) / std::max(compliance, Number(1e-300)),
+            Number());
+          Gradient s;
+          for (unsigned int m = 0; m < n_materials; ++m)
+            {
+              thermo.distortion_rate[m][q] = Number();
+              if (!(materials.shear_modulus(m) > 0.))
+                continue;
+              const unsigned int h       = first_history + m * n_history;
+              const Number       carries = dealii::compare_and_apply_mask<
+                dealii::SIMDComparison::greater_than_or_equal>(
+                stress_margin(m, w_q),
+                Number(),
+                Number(1.),
+                Number());
+              thermo.distortion_rate[m][q] =
+                carries * G * Number(1. / materials.shear_modulus(m));
+              // G a_k (det H)^(-1/3) where m carries stress, else 0.
+              const Number factor = carries * G *
+                                    w_q[first_volume_fraction + m] *
+                                    isochoric_scale(w_q, m);
+              const Number third =
+                Number(1. / 3.) * (w_q[h] + w_q[h + 1] + w_q[h + 2]);
+              for (unsigned int j = 0; j < n_distortion; ++j)
+                {
+                  const unsigned int a = distortion_row(j),
+                                     b = distortion_column(j);
+                  if (a < dim && b < dim)
+                    {
+                      const Number d =
+                        factor * (w_q[h + j] - (a == b ? third : Number()));
+                      s[a][b] += d;
+                      if (a != b)
+                        s[b][a] += d;
+                    }
+                }
+            }
           thermo.deviator[q] = s;
         }
     }
+
+    /// The volume fraction from which a material counts in the Reuss mean
+    /// of stress_deviator() (the resolved fraction of a condensed
+    /// material, MaterialList::resolved_fraction()).
+    static constexpr double shear_softening_fraction = 1e-4;
 
     /// sqrt(sum Y_k c_k^2) over the materials whose c_k is a number: a
     /// trace material in an inadmissible state (which the limiter keeps out
