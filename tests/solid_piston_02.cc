@@ -7,8 +7,9 @@
 // level 1 every 5 steps (finest cells as the 400-cell 1D run, hanging
 // faces at every front), reflecting walls at x = 0 and on both
 // sides (B'e mirrored there), open at x = 1; t = 100 us. Then the same run
-// stopped at step 1000 and resumed from its checkpoint. On 1 rank, and on 2
-// in the .mpirun=2 variant (same output). Checks: the plateaus and both
+// stopped at step 1000 and resumed from its checkpoint (on 1 rank). On 1
+// rank, and on 2 in the .mpirun=2 variant (the same output, without the
+// restart). Checks: the plateaus and both
 // fronts within 1 % of the exact states (solid_common.h) as in 1D; v = 0
 // to round-off (1e-9 m/s); the mesh adapted (hanging faces: fewer cells
 // than the uniform finest mesh); the resumed run's statistics.csv and last
@@ -145,12 +146,19 @@ main(int argc, char **argv)
     for (const std::string directory : {"straight", "split"})
       std::filesystem::remove_all(directory);
   MPI_Barrier(MPI_COMM_WORLD);
+  // The restart on one rank only (CI time; checkpoint_01 and _03 resume
+  // on two ranks).
+  const bool one_rank =
+    dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) == 1;
   int status = run("straight", "");
-  status += run("split",
-                "subsection Time stepping\n  set Maximum number of steps = "
-                "1000\nend\n");
-  status +=
-    run("split", "subsection Checkpointing\n  set Resume = true\nend\n");
+  if (one_rank)
+    {
+      status += run("split",
+                    "subsection Time stepping\n  set Maximum number of steps "
+                    "= 1000\nend\n");
+      status +=
+        run("split", "subsection Checkpointing\n  set Resume = true\nend\n");
+    }
   if (!root)
     return 0;
 
@@ -216,14 +224,17 @@ main(int argc, char **argv)
   std::printf("adapted (400 < cells < 1600 of the uniform finest mesh): "
               "%s\n",
               cells > 400. && cells < 1600. ? "yes" : "no");
-  std::printf(
-    "resumed run bitwise the straight one: statistics %s, line "
-    "probe %s\n",
-    contents("straight/statistics.csv") == contents("split/statistics.csv") ?
-      "yes" :
-      "no",
-    contents(last_probe("straight")) == contents(last_probe("split")) ? "yes" :
-                                                                        "no");
+  if (one_rank)
+    std::printf("resumed run bitwise the straight one: statistics %s, line "
+                "probe %s\n",
+                contents("straight/statistics.csv") ==
+                    contents("split/statistics.csv") ?
+                  "yes" :
+                  "no",
+                contents(last_probe("straight")) ==
+                    contents(last_probe("split")) ?
+                  "yes" :
+                  "no");
   if (std::getenv("MULTIMATERIAL_VALUES"))
     std::printf("DG: p_y %.6g u_y %.6g p2 %.6g rho2 %.7g u2 %.4g elastic at "
                 "%.5g (%.5g) plastic at %.5g (%.5g), |v| %.3g, cells %g\n",
