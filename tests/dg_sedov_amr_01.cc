@@ -105,7 +105,7 @@ end
     return 0.;
   }
 
-  /// Largest number of cells in statistics.csv (its last column).
+  /// Largest number of cells in statistics.csv (its column n_cells).
   unsigned long
   largest_mesh(const std::string &directory)
   {
@@ -113,9 +113,17 @@ end
     std::string   line;
     unsigned long largest = 0;
     std::getline(in, line);
+    // The index of n_cells among the comma-separated names.
+    unsigned int column = 0;
+    for (std::size_t at = 0; at < line.find("n_cells"); ++at)
+      column += line[at] == ',';
     while (std::getline(in, line))
-      largest =
-        std::max(largest, std::stoul(line.substr(line.rfind(',') + 1)));
+      {
+        std::size_t at = 0;
+        for (unsigned int c = 0; c < column; ++c)
+          at = line.find(',', at) + 1;
+        largest = std::max(largest, std::stoul(line.substr(at)));
+      }
     return largest;
   }
 } // namespace
@@ -126,12 +134,12 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream("sedov.prm") << case_text;
-  const int uniform = regolith::run_application(
-    {"sedov.prm",
-     "--set",
-     "Output/Output directory=uniform",
-     "--set",
-     "Geometry/Global refinements=2"});
+  const int uniform =
+    regolith::run_application({"sedov.prm",
+                               "--set",
+                               "Output/Output directory=uniform",
+                               "--set",
+                               "Geometry/Global refinements=2"});
   const int adaptive = regolith::run_application(
     {"sedov.prm",
      "--set",
@@ -164,6 +172,6 @@ main(int argc, char **argv)
             << r_uniform << "\nadaptive: at most "
             << (ratio < 1. / 3. ? "a third" : "MORE than a third")
             << " of the uniform cells, radius within 1 %: "
-            << (gap < 0.01 ? "yes" : "no") << ", within 0.1 %: "
-            << (gap < 0.001 ? "yes" : "no") << std::endl;
+            << (gap < 0.01 ? "yes" : "no")
+            << ", within 0.1 %: " << (gap < 0.001 ? "yes" : "no") << std::endl;
 }

@@ -27,10 +27,11 @@ namespace solid_test
   }
 
   /// A uniaxial-strain state: density, total specific energy (with the
-  /// stored part), normal stress sigma_xx (tension positive), pressure.
+  /// stored part), normal stress sigma_xx (tension positive), pressure,
+  /// stored elastic energy per volume.
   struct UniaxialState
   {
-    double rho, e, sigma, p;
+    double rho, e, sigma, p, W = 0.;
   };
 
   struct Exact
@@ -76,7 +77,7 @@ namespace solid_test
       [&](const UniaxialState &ahead, const double rho, const bool plastic) {
         double s_xx, W;
         deviator(rho, plastic, s_xx, W);
-        UniaxialState s{rho, ahead.e, 0., 0.};
+        UniaxialState s{rho, ahead.e, 0., 0., W};
         for (unsigned int it = 0; it < 100; ++it)
           {
             s.p     = eos.pressure(rho, s.e - W / rho);
@@ -87,7 +88,7 @@ namespace solid_test
         return s;
       };
     Exact               x;
-    const UniaxialState rest{rho0, 0., 0., 0.};
+    const UniaxialState rest{rho0, 0., 0., 0., 0.};
     // Elastic limit: G (l^-2/3 - l^4/3) = Y.
     const double l_y = bisect(
       [&](const double l) {

@@ -22,7 +22,11 @@
 // of each) within 1 % of the exact states (u to 1 % of the piston speed),
 // and both fronts (where u crosses the mean of its two sides) within 1 %
 // of their exact positions; mass and total energy (kinetic + internal +
-// stored elastic) kept to the flux through the open end and 1e-9.
+// stored elastic) kept to the flux through the open end and 1e-9; and the
+// energy balance of statistics.csv: its kinetic and stored elastic energy
+// within 1 % and 3 % of the exact profile's (the stored energy is
+// quadratic in the deviator, whose precursor sits 0.5 % below Y; measured
+// 2026-12-21: kinetic -0.7 %, stored -2.4 %).
 #include <deal.II/base/mpi.h>
 
 #include <cmath>
@@ -239,6 +243,27 @@ main(int argc, char **argv)
   std::printf("errors of p2 and of both fronts smaller on 400 cells than on "
               "200: %s\n",
               errors_shrink() ? "yes" : "no");
+  // The energy balance of statistics.csv against the exact profile (wall
+  // frame): plastic state at rest on [0, x_p], the precursor at u_y - u_p
+  // on [x_p, x_e], the undisturbed material at -u_p on [x_e, 1].
+  const double kinetic_exact =
+    0.5 * x.yield.rho * std::pow(x.u_y - u_piston, 2) *
+      (x_elastic - x_plastic) +
+    0.5 * 2790. * u_piston * u_piston * (1. - x_elastic);
+  const double stored_exact =
+    x.plastic.W * x_plastic + x.yield.W * (x_elastic - x_plastic);
+  const double kinetic = stats.get("kinetic_energy", last),
+               stored  = stats.get("stored_elastic_energy", last);
+  std::printf("energy balance: kinetic within 1 %% %s, stored elastic "
+              "within 3 %% %s\n",
+              near(kinetic, kinetic_exact, 0.01) ? "yes" : "no",
+              near(stored, stored_exact, 0.03) ? "yes" : "no");
+  if (std::getenv("MULTIMATERIAL_VALUES"))
+    std::printf("kinetic %.6g (exact %.6g), stored %.6g (exact %.6g)\n",
+                kinetic,
+                kinetic_exact,
+                stored,
+                stored_exact);
   if (std::getenv("MULTIMATERIAL_VALUES"))
     std::printf(
       "exact: D_e %.6g p_y %.6g u_y %.6g rho_y %.7g D_p %.6g p2 "

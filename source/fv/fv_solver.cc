@@ -221,6 +221,10 @@ namespace regolith::fv
       for (unsigned int d = 0; d < dim; ++d)
         s.momentum[d] += w[1 + d] * volume;
       s.energy += w[4] * volume;
+      double m2 = 0.;
+      for (unsigned int d = 0; d < dim; ++d)
+        m2 += w[1 + d] * w[1 + d];
+      s.kinetic_energy += 0.5 * m2 / w[0] * volume;
       const double p = eos->pressure(w[0], internal_energy_of(w));
       s.min_density  = std::min(s.min_density, w[0]);
       s.max_density  = std::max(s.max_density, w[0]);

@@ -40,6 +40,8 @@ namespace regolith::postprocess
     if (strength)
       for (const auto &name : materials)
         out << ",plastic_strain_mass_" << name;
+    // The energy balance: energy = kinetic + internal + stored elastic.
+    out << ",kinetic_energy,internal_energy,stored_elastic_energy";
     out << '\n';
     out.precision(12);
   }
@@ -75,6 +77,9 @@ namespace regolith::postprocess
         for (unsigned int m = 0; m < n_materials; ++m)
           out << ',' << s.component_integrals[fluid + (m + 1) * n_history - 1];
       }
+    out << ',' << s.kinetic_energy << ','
+        << s.energy - s.kinetic_energy - s.stored_energy << ','
+        << s.stored_energy;
     out << std::endl;
   }
 

@@ -36,6 +36,9 @@ namespace regolith::dg
     double                energy      = 0.;
     double                min_density = 0., max_density = 0.;
     double                min_pressure = 0., max_pressure = 0.;
+    /// The energy balance: energy = kinetic + internal + stored elastic
+    /// (the last 0 without strength; internal = energy - the other two).
+    double kinetic_energy = 0., stored_energy = 0.;
     /// The integral of every solution component (multi-material: partial
     /// densities give each material's mass, volume fractions its volume).
     std::vector<double> component_integrals;

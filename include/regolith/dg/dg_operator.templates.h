@@ -1344,6 +1344,8 @@ namespace regolith::dg
   {
     CellEvaluation phi(matrix_free);
     double         sums[n_components] = {};
+    // Kinetic and stored elastic energy, after the components.
+    double         energies[2]        = {};
     double         min_rho            = std::numeric_limits<double>::max(),
            max_rho                    = -std::numeric_limits<double>::max(),
            min_p                      = std::numeric_limits<double>::max(),
@@ -1361,8 +1363,17 @@ namespace regolith::dg
         for (unsigned int q = 0; q < n_q; ++q)
           {
             const Number jxw = phi.JxW(q);
+            Number       kinetic = Number(), stored = Number();
+            for (unsigned int d = 0; d < dim; ++d)
+              kinetic += values_m[q][State::first_momentum + d] *
+                         values_m[q][State::first_momentum + d];
+            kinetic = Number(0.5) * kinetic / values_m[q][State::density];
+            if constexpr (System::has_strength)
+              stored = system.stored_energy(values_m[q]);
             for (unsigned int v = 0; v < n_lanes; ++v)
               {
+                energies[0] += kinetic[v] * jxw[v];
+                energies[1] += stored[v] * jxw[v];
                 for (unsigned int c = 0; c < n_components; ++c)
                   sums[c] += values_m[q][c][v] * jxw[v];
                 min_rho = std::min(min_rho, values_m[q][0][v]);
@@ -1377,8 +1388,13 @@ namespace regolith::dg
                                                                 n_components),
                                 comm,
                                 dealii::ArrayView<double>(sums, n_components));
+    dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(energies, 2),
+                                comm,
+                                dealii::ArrayView<double>(energies, 2));
     SolutionIntegrals<dim> result;
-    result.mass = sums[State::density];
+    result.kinetic_energy = energies[0];
+    result.stored_energy  = energies[1];
+    result.mass           = sums[State::density];
     for (unsigned int d = 0; d < dim; ++d)
       result.momentum[d] = sums[State::first_momentum + d];
     result.energy = sums[State::energy];
