@@ -12,6 +12,15 @@ endif()
 deal_ii_initialize_cached_variables()
 project(regolith CXX)
 
+# Debian's deal.II puts -g into its general compiler flags; debug information
+# makes the instantiation units a third slower to compile and 15x larger.
+# Release builds leave it out unless asked for (Debug builds keep -ggdb).
+option(REGOLITH_DEBUG_INFO "Compile Release builds with -g" OFF)
+if(NOT REGOLITH_DEBUG_INFO)
+  string(REGEX REPLACE "(^| )-g( |$)" " " DEAL_II_CXX_FLAGS
+    "${DEAL_II_CXX_FLAGS}")
+endif()
+
 # Degrees compiled into the DG operator (runtime choice within this range).
 set(REGOLITH_MAX_DEGREE 5 CACHE STRING "Highest polynomial degree compiled")
 # The multi-material system (2 and 3 materials) is compiled for these
