@@ -406,11 +406,18 @@ end
             "Yield strength",
             1,
             solid_1d);
-    bad_set("P-alpha in the DG solver",
-            model + "/Model=P-alpha",
+    bad_set("epsilon-alpha in the DG solver",
+            model + "/Model=epsilon-alpha",
             model + "/Model",
             1,
             solid_1d);
+    add("P-alpha with porosity 1",
+        solid_1d,
+        {set,
+         model + "/Model=P-alpha",
+         set,
+         model + "/P-alpha/Initial porosity=1"},
+        "P-alpha/Initial porosity");
     bad_set("HLLC with a solid",
             "Discretization/Numerical flux=HLLC",
             "Discretization/Numerical flux",

@@ -7,7 +7,7 @@
 // level 1 every 5 steps (finest cells as the 400-cell 1D run, hanging
 // faces at every front), reflecting walls at x = 0 and on both
 // sides (B'e mirrored there), open at x = 1; t = 100 us. Then the same run
-// stopped at step 1000 and resumed from its checkpoint (on 1 rank). On 1
+// resumed from its checkpoint at step 3000 of 3480 (on 1 rank). On 1
 // rank, and on 2 in the .mpirun=2 variant (the same output, without the
 // restart). Checks: the plateaus and both
 // fronts within 1 % of the exact states (solid_common.h) as in 1D; v = 0
@@ -153,9 +153,23 @@ main(int argc, char **argv)
   int status = run("straight", "");
   if (one_rank)
     {
-      status += run("split",
-                    "subsection Time stepping\n  set Maximum number of steps "
-                    "= 1000\nend\n");
+      // The straight run leaves checkpoints every 1000 steps and at its
+      // end: resumed from a copy of its directory, without the one at the
+      // end, the run must end as it did
+      // (the resumed run drops the statistics rows after the checkpoint and
+      // writes the line probe again, deleted here).
+      std::filesystem::copy("straight",
+                            "split",
+                            std::filesystem::copy_options::recursive);
+      for (const auto &entry : std::filesystem::directory_iterator("split"))
+        if (entry.path().filename().string().rfind("line_probe_", 0) == 0)
+          std::filesystem::remove(entry.path());
+      // Without the checkpoint at the end: it resumes from step 3000.
+      std::string last;
+      for (const auto &entry :
+           std::filesystem::directory_iterator("split/checkpoints"))
+        last = std::max(last, entry.path().string());
+      std::filesystem::remove_all(last);
       status +=
         run("split", "subsection Checkpointing\n  set Resume = true\nend\n");
     }

@@ -76,4 +76,76 @@ namespace regolith::material
       std::max(std::abs(de), 1e-300);
     return h;
   }
+  HugoniotState
+  solve_steady_shock(const ConstitutiveModel &model,
+                     const PointState        &initial,
+                     const double             velocity,
+                     const unsigned int       n_steps)
+  {
+    const PointResponse r1  = model.response(initial);
+    const double        v1  = 1. / initial.density;
+    const double        Px1 = -r1.stress[0][0];
+    const double        e1  = initial.internal_energy;
+    const double        up  = velocity;
+
+    HugoniotState h;
+    // March along the Rayleigh line to v2 in n_steps Cayley steps; the
+    // momentum residual at the end.
+    const auto shocked = [&](const double v2, HugoniotState &out) {
+      const double j2 = up * up / ((v1 - v2) * (v1 - v2));
+      out.state       = initial;
+      double v        = v1;
+      for (unsigned int i = 1; i <= n_steps; ++i)
+        {
+          const double v_next = v1 + (v2 - v1) * i / n_steps;
+          const double e =
+            e1 + Px1 * (v1 - v_next) + 0.5 * j2 * (v1 - v_next) * (v1 - v_next);
+          const double ratio = v_next / v;
+          Kinematics   k;
+          k.time_step               = 1.;
+          k.velocity_gradient[0][0] = 2. * (ratio - 1.) / (ratio + 1.);
+          model.update(k, 1. / v_next, e, out.state, out.response);
+          v = v_next;
+        }
+      out.particle_velocity = up;
+      out.shock_velocity    = up * v1 / (v1 - v2);
+      out.normal_stress     = -out.response.stress[0][0];
+      return out.normal_stress - Px1 - up * up / (v1 - v2);
+    };
+
+    double x_lo = 1e-7, x_hi = x_lo;
+    double f_lo = shocked(v1 * (1. - x_lo), h), f_hi = f_lo;
+    bool   bracketed = false;
+    for (unsigned int i = 0; i < 400 && !bracketed; ++i)
+      {
+        x_lo      = x_hi;
+        f_lo      = f_hi;
+        x_hi      = std::min(x_hi * 1.1, 1. - 1e-3 * (1. - x_hi) - 1e-6);
+        f_hi      = shocked(v1 * (1. - x_hi), h);
+        bracketed = (f_lo < 0.) && (f_hi >= 0.);
+      }
+    if (!bracketed)
+      throw UnphysicalStateError(
+        "steady shock: no end state found for velocity " +
+        std::to_string(velocity) + " m/s");
+    for (unsigned int i = 0; i < 100 && x_hi - x_lo > 1e-14; ++i)
+      {
+        const double x                                 = 0.5 * (x_lo + x_hi);
+        (shocked(v1 * (1. - x), h) < 0. ? x_lo : x_hi) = x;
+      }
+    shocked(v1 * (1. - 0.5 * (x_lo + x_hi)), h);
+
+    const double rho2 = h.state.density, v2 = 1. / rho2;
+    const double Us = h.shock_velocity, rho1 = initial.density;
+    h.mass_residual =
+      std::abs(rho1 * Us - rho2 * (Us - up)) / std::abs(rho1 * Us);
+    h.momentum_residual = std::abs(h.normal_stress - Px1 - rho1 * Us * up) /
+                          std::max(std::abs(h.normal_stress - Px1), 1.);
+    const double de = h.state.internal_energy - e1;
+    h.energy_residual =
+      std::abs(de - 0.5 * (Px1 + h.normal_stress) * (v1 - v2)) /
+      std::max(std::abs(de), 1e-300);
+    return h;
+  }
+
 } // namespace regolith::material

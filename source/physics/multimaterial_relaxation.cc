@@ -35,8 +35,9 @@ namespace regolith::physics
      * sum m_k e_k is unchanged exactly (the work p sum dV_k vanishes).
      * Regula falsi (Illinois) on p between the lowest and highest pressure
      * (every material expands at the one, is compressed at the other),
-     * and per material on log rho. Returns false (nothing changed) if a
-     * pressure is not a number.
+     * and per material on log rho (a porous material at its distension
+     * alpha, MaterialList::pressure()). Returns false (nothing changed) if
+     * a pressure is not a number.
      */
     bool
     equilibrate_point(const MaterialList &materials,
@@ -45,6 +46,7 @@ namespace regolith::physics
                       const double       *m,
                       double             *a,
                       double             *e,
+                      const double       *alpha,
                       const double        a_min)
     {
       constexpr unsigned int max_n          = 8;
@@ -53,8 +55,9 @@ namespace regolith::physics
       double p_lo = std::numeric_limits<double>::max(), p_hi = -p_lo;
       for (unsigned int i = 0; i < n; ++i)
         {
-          rho0[i]        = m[i] / a[i];
-          const double p = materials.eos[index[i]]->pressure(rho0[i], e[i]);
+          rho0[i] = m[i] / a[i];
+          const double p =
+            materials.pressure(index[i], rho0[i], e[i], alpha[i]);
           if (!std::isfinite(p))
             return false;
           p_lo = std::min(p_lo, p);
@@ -66,13 +69,13 @@ namespace regolith::physics
       // rho_k at pressure p: G(rho) = p_k(rho, e_k0 - p (1/rho - 1/rho_k0))
       // - p rises with rho; below e_min it counts as -infinity.
       const auto material_density = [&](const unsigned int i, const double p) {
-        const eos::EquationOfState &eos = *materials.eos[index[i]];
-        const auto                  G   = [&](const double log_r) {
+        const unsigned int k = index[i];
+        const auto         G = [&](const double log_r) {
           const double r   = std::exp(log_r);
           const double e_r = e[i] - p * (1. / r - 1. / rho0[i]);
-          if (!(e_r > eos.minimum_internal_energy(r)))
+          if (!(e_r > materials.minimum_internal_energy(k, r, alpha[i])))
             return minus_infinity;
-          const double g = eos.pressure(r, e_r) - p;
+          const double g = materials.pressure(k, r, e_r, alpha[i]) - p;
           return std::isfinite(g) ? g : minus_infinity;
         };
         // Bracket by doubling steps in log rho, the density below
@@ -243,10 +246,12 @@ namespace regolith::physics
         a_resolved[m] = resolved_fraction_of(materials, m);
       material_states(n, states, t);
       for (unsigned int m = 0; m < n_materials; ++m)
-        materials.eos[m]->pressure(n,
-                                   t.rho_k[m].data(),
-                                   t.e_k[m].data(),
-                                   t.p_k[m].data());
+        materials.pressure(m,
+                           n,
+                           t.rho_k[m].data(),
+                           t.e_k[m].data(),
+                           t.p_k[m].data(),
+                           t.distension(materials, m));
       for (unsigned int q = 0; q < n; ++q)
         {
           Number sum = Number(), a = Number();
@@ -268,7 +273,7 @@ namespace regolith::physics
         {
           materials.trace_density_range(m, rho_lo[m], rho_hi[m]);
           condensed[m] = materials.eos[m]->is_condensed();
-          rho_fill[m]  = materials.eos[m]->reference_density();
+          rho_fill[m]  = materials.reference_density(m);
         }
       static thread_local dealii::AlignedVector<Number> moved_k;
       if (moved_k.size() < n)
@@ -334,13 +339,17 @@ namespace regolith::physics
                   t.rho_k[m][q]);
               moved_k[q] += absent_dense;
             }
-          materials.eos[m]->internal_energy(n,
+          materials.internal_energy(m,
+                                    n,
+                                    t.rho_k[m].data(),
+                                    t.p.data(),
+                                    e_ghost.data(),
+                                    t.distension(materials, m));
+          materials.minimum_internal_energy(m,
+                                            n,
                                             t.rho_k[m].data(),
-                                            t.p.data(),
-                                            e_ghost.data());
-          materials.eos[m]->minimum_internal_energy(n,
-                                                    t.rho_k[m].data(),
-                                                    e_roundtrip.data());
+                                            e_roundtrip.data(),
+                                            t.distension(materials, m));
           for (unsigned int q = 0; q < n; ++q)
             {
               const Number a_k    = w[q][first_volume_fraction + m];
@@ -416,20 +425,25 @@ namespace regolith::physics
     material_states(n, states, t);
     for (unsigned int m = 0; m < n_materials; ++m)
       {
-        materials.eos[m]->pressure_and_sound_speed(n,
-                                                   t.rho_k[m].data(),
-                                                   t.e_k[m].data(),
-                                                   t.p_k[m].data(),
-                                                   t.c_k[m].data());
+        const Number *alpha = t.distension(materials, m);
+        materials.pressure_and_sound_speed(m,
+                                           n,
+                                           t.rho_k[m].data(),
+                                           t.e_k[m].data(),
+                                           t.p_k[m].data(),
+                                           t.c_k[m].data(),
+                                           alpha);
         // dp_k/de_k at constant rho_k (= rho_k Gamma_k) by a difference.
         for (unsigned int q = 0; q < n; ++q)
           e_ghost[q] =
             t.e_k[m][q] + Number(1e-7) * (std::abs(t.e_k[m][q]) +
                                           t.c_k[m][q] * t.c_k[m][q] + one);
-        materials.eos[m]->pressure(n,
-                                   t.rho_k[m].data(),
-                                   e_ghost.data(),
-                                   p_ghost.data());
+        materials.pressure(m,
+                           n,
+                           t.rho_k[m].data(),
+                           e_ghost.data(),
+                           p_ghost.data(),
+                           alpha);
         for (unsigned int q = 0; q < n; ++q)
           {
             const Number dp_de =
@@ -446,9 +460,11 @@ namespace regolith::physics
             t.y_k[m][q] = select(present(q, m), weight);
           }
         // From here on c_k holds the smallest admissible energy at rho_k.
-        materials.eos[m]->minimum_internal_energy(n,
-                                                  t.rho_k[m].data(),
-                                                  t.c_k[m].data());
+        materials.minimum_internal_energy(m,
+                                          n,
+                                          t.rho_k[m].data(),
+                                          t.c_k[m].data(),
+                                          alpha);
       }
     for (unsigned int q = 0; q < n; ++q)
       {
@@ -496,7 +512,8 @@ namespace regolith::physics
         for (unsigned int v = 0; v < n_simd_lanes; ++v)
           {
             unsigned int index[n_materials], count = 0;
-            double       m[n_materials], a[n_materials], e[n_materials];
+            double       m[n_materials], a[n_materials], e[n_materials],
+              alpha[n_materials];
             for (unsigned int k = 0; k < n_materials; ++k)
               if (w[q][first_volume_fraction + k][v] >= present_fraction() &&
                   w[q][first_partial_density + k][v] > 0.)
@@ -505,6 +522,9 @@ namespace regolith::physics
                   m[count]     = w[q][first_partial_density + k][v];
                   a[count]     = w[q][first_volume_fraction + k][v];
                   e[count]     = w[q][first_partial_energy + k][v] / m[count];
+                  alpha[count] = 1.;
+                  if constexpr (strength_)
+                    alpha[count] = 1. / (1. - porosity_at(w[q], k)[v]);
                   ++count;
                 }
             if (count < 2 ||
@@ -514,6 +534,7 @@ namespace regolith::physics
                                    m,
                                    a,
                                    e,
+                                   alpha,
                                    materials.minimum_volume_fraction))
               continue;
             for (unsigned int i = 0; i < count; ++i)
@@ -527,11 +548,13 @@ namespace regolith::physics
         {
           material_states(n, states, t);
           for (unsigned int m = 0; m < n_materials; ++m)
-            materials.eos[m]->pressure_and_sound_speed(n,
-                                                       t.rho_k[m].data(),
-                                                       t.e_k[m].data(),
-                                                       t.p_k[m].data(),
-                                                       t.c_k[m].data());
+            materials.pressure_and_sound_speed(m,
+                                               n,
+                                               t.rho_k[m].data(),
+                                               t.e_k[m].data(),
+                                               t.p_k[m].data(),
+                                               t.c_k[m].data(),
+                                               t.distension(materials, m));
           bool converged = true;
           for (unsigned int q = 0; q < n; ++q)
             {
@@ -641,6 +664,7 @@ namespace regolith::physics
     static thread_local std::vector<material::PointResponse> responses;
     static thread_local std::vector<material::Kinematics>    kinematics;
     static thread_local std::vector<double>                  rho, e, W;
+    static thread_local std::vector<char>                    carrying;
     static thread_local std::vector<std::pair<unsigned int, unsigned int>>
                  where;
     const size_t capacity = std::size_t(n) * n_simd_lanes;
@@ -652,13 +676,19 @@ namespace regolith::physics
         rho.resize(capacity);
         e.resize(capacity);
         W.resize(capacity);
+        carrying.resize(capacity);
         where.resize(capacity);
       }
     for (unsigned int m = 0; m < n_materials; ++m)
       {
-        const unsigned int h     = first_history + m * n_history;
-        const double       G     = materials.shear_modulus(m);
-        unsigned int       count = 0;
+        // History of material m: B'e, then eps_p, phi, B, G, D per mass
+        // (physics::MultiMaterialLayout).
+        const unsigned int h     = first_history + m * n_history,
+                           h_eps = h + n_distortion, h_phi = h_eps + 1,
+                           h_B = h_eps + 2, h_G = h_eps + 3, h_D = h_eps + 4;
+        const bool   porous    = materials.is_porous(m);
+        const double G_initial = materials.shear_modulus(m);
+        unsigned int count     = 0;
         for (unsigned int q = 0; q < n; ++q)
           for (unsigned int v = 0; v < n_simd_lanes; ++v)
             {
@@ -668,33 +698,46 @@ namespace regolith::physics
               for (unsigned int j = 0; j < n_distortion; ++j)
                 B[distortion_row(j)][distortion_column(j)] =
                   w[q][h + j][v] / mass;
-              const bool solid = mass > 0. &&
-                                 materials.carries_stress(m, a_k, mass) &&
-                                 dealii::determinant(B) > 0.;
+              const double det = dealii::determinant(B);
+              const bool   solid =
+                mass > 0. && materials.carries_stress(m, a_k, mass) && det > 0.;
+              // A porous material compacts wherever it is resolved, with or
+              // without strength.
+              const bool compacts =
+                porous && mass > 0. && a_k >= materials.resolved_fraction(m);
               if (!solid)
                 {
                   // A fluid, or a solid unresolved or fragmented here:
-                  // stress-free (B'e = I per mass), its plastic strain kept.
+                  // stress-free (B'e = I per mass) at its initial G, its
+                  // plastic strain kept.
                   for (unsigned int j = 0; j < n_distortion; ++j)
                     w[q][h + j][v] = distortion_row(j) == distortion_column(j) ?
                                        std::max(mass, 0.) :
                                        0.;
-                  continue;
+                  w[q][h_G][v] = std::max(mass, 0.) * G_initial;
+                  if (!compacts)
+                    continue;
                 }
               material::PointState &state = states[count];
-              state.distortion            = B;
-              state.plastic_strain        = w[q][h + n_distortion][v] / mass;
-              rho[count]                  = mass / a_k;
-              // The isochoric stored energy (physics::
-              // distortion_determinant()): restoring det B'e = 1 below
+              // The isochoric B'e (physics::distortion_determinant()): its
+              // stored energy is the solver's, and restoring det B'e = 1
               // releases nothing.
-              W[count] =
-                0.5 * G *
-                (dealii::trace(B) / std::cbrt(dealii::determinant(B)) - 3.);
+              state.distortion     = solid ? B / std::cbrt(det) :
+                                             dealii::SymmetricTensor<2, 3>(
+                                           dealii::unit_symmetric_tensor<3>());
+              state.plastic_strain = w[q][h_eps][v] / mass;
+              state.porosity       = porosity_at(w[q], m)[v];
+              state.breakage       = std::max(w[q][h_B][v] / mass, 0.);
+              rho[count]           = mass / a_k;
+              W[count] = solid ? 0.5 * shear_modulus_at(w[q], m)[v] *
+                                   (dealii::trace(state.distortion) - 3.) :
+                                 0.;
               e[count] = w[q][first_partial_energy + m][v] / mass +
                          W[count] / rho[count];
               state.density         = rho[count];
               state.internal_energy = e[count];
+              state.dissipation     = 0.;
+              carrying[count]       = solid;
               where[count]          = {q, v};
               ++count;
             }
@@ -708,19 +751,35 @@ namespace regolith::physics
                                                          responses.data());
         for (unsigned int i = 0; i < count; ++i)
           {
-            const auto [q, v]   = where[i];
-            const double mass   = w[q][first_partial_density + m][v];
-            const auto  &B      = states[i].distortion;
-            const double stored = responses[i].stored_energy;
-            if (!std::isfinite(stored) || !std::isfinite(B.norm()))
+            const auto [q, v] = where[i];
+            const double mass = w[q][first_partial_density + m][v];
+            const auto  &B    = states[i].distortion;
+            const double G    = responses[i].shear_modulus;
+            // The stored energy after the update, as the solver measures it
+            // (the point's G from the model, the returned isochoric B'e).
+            const double W_new =
+              carrying[i] ? 0.5 * G * (dealii::trace(B) - 3.) : 0.;
+            if (!std::isfinite(W_new) || !std::isfinite(states[i].porosity) ||
+                !std::isfinite(states[i].breakage) ||
+                !std::isfinite(responses[i].dissipation_increment))
               continue;
-            for (unsigned int j = 0; j < n_distortion; ++j)
-              w[q][h + j][v] =
-                mass * B[distortion_row(j)][distortion_column(j)];
-            w[q][h + n_distortion][v] = mass * states[i].plastic_strain;
+            if (carrying[i])
+              {
+                for (unsigned int j = 0; j < n_distortion; ++j)
+                  w[q][h + j][v] =
+                    mass * B[distortion_row(j)][distortion_column(j)];
+                w[q][h_G][v] = mass * G;
+              }
+            w[q][h_eps][v] = mass * states[i].plastic_strain;
+            if (porous)
+              {
+                w[q][h_phi][v] = mass * states[i].porosity;
+                w[q][h_B][v]   = mass * states[i].breakage;
+              }
+            w[q][h_D][v] += mass * responses[i].dissipation_increment;
             // The stored energy released (W - W') heats the material.
             w[q][first_partial_energy + m][v] +=
-              w[q][first_volume_fraction + m][v] * W[i] - mass * stored;
+              w[q][first_volume_fraction + m][v] * (W[i] - W_new);
           }
       }
   }

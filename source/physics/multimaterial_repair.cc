@@ -39,14 +39,19 @@ namespace regolith::physics
       const auto   energy_of = [&](const unsigned int j, const double *w) {
         return material_state(materials, layout, j, w).internal_energy;
       };
+      const auto alpha_of = [&](const unsigned int j, const double *w) {
+        return 1. / (1. - porosity(materials, layout, j, w));
+      };
       const auto admissible = [&](const double *w) {
         for (unsigned int j = 0; j < layout.n_materials; ++j)
           {
             const double a_j = w[layout.volume_fraction(j)],
                          m_j = w[layout.partial_density(j)];
             if (a_j >= a_present &&
-                (!(m_j > 0.) ||
-                 !materials.eos[j]->is_admissible(m_j / a_j, energy_of(j, w))))
+                (!(m_j > 0.) || !materials.is_admissible(j,
+                                                         m_j / a_j,
+                                                         energy_of(j, w),
+                                                         alpha_of(j, w))))
               return false;
           }
         return true;
@@ -54,15 +59,15 @@ namespace regolith::physics
       bool changed = false;
       for (unsigned int m = 0; m < layout.n_materials; ++m)
         {
-          const eos::EquationOfState &eos = *materials.eos[m];
-          const double                a_k = w_m[layout.volume_fraction(m)],
-                       m_k                = w_m[layout.partial_density(m)];
-          if (!eos.is_condensed() || !(a_k >= a_present) || !(m_k > 0.))
+          const double a_k = w_m[layout.volume_fraction(m)],
+                       m_k = w_m[layout.partial_density(m)];
+          if (!materials.eos[m]->is_condensed() || !(a_k >= a_present) ||
+              !(m_k > 0.))
             continue;
-          const double rho_k = m_k / a_k, rho0 = eos.reference_density(),
-                       e_k = energy_of(m, w_m);
+          const double rho_k = m_k / a_k, rho0 = materials.reference_density(m),
+                       e_k = energy_of(m, w_m), alpha = alpha_of(m, w_m);
           if (!(rho_k > rho0) || !std::isfinite(e_k) ||
-              eos.is_admissible(rho_k, e_k))
+              materials.is_admissible(m, rho_k, e_k, alpha))
             continue;
           // The donor: the largest other material, resolved and admissible.
           unsigned int donor = m;
@@ -73,23 +78,29 @@ namespace regolith::physics
               donor = j;
           if (donor == m)
             continue;
-          const double a_d = w_m[layout.volume_fraction(donor)],
-                       m_d = w_m[layout.partial_density(donor)];
+          const double a_d     = w_m[layout.volume_fraction(donor)],
+                       m_d     = w_m[layout.partial_density(donor)];
+          const double alpha_d = alpha_of(donor, w_m);
           if (!(a_d >= resolved_fraction_of(materials, donor)) ||
-              !materials.eos[donor]->is_admissible(m_d / a_d,
-                                                   energy_of(donor, w_m)))
+              !materials.is_admissible(donor,
+                                       m_d / a_d,
+                                       energy_of(donor, w_m),
+                                       alpha_d))
             continue;
           const double p_ref =
-            std::max(materials.eos[donor]->pressure(m_d / a_d,
-                                                    energy_of(donor, w_m)),
+            std::max(materials.pressure(donor,
+                                        m_d / a_d,
+                                        energy_of(donor, w_m),
+                                        alpha_d),
                      0.);
           const auto e_at = [&](const double r) {
             return e_k - p_ref * (1. / r - 1. / rho_k);
           };
           const auto inside = [&](const double r) {
-            const double e = e_at(r), e_min = eos.minimum_internal_energy(r);
+            const double e     = e_at(r),
+                         e_min = materials.minimum_internal_energy(m, r, alpha);
             return e > e_min + 1e-6 * std::abs(e_min) &&
-                   eos.is_admissible(r, e);
+                   materials.is_admissible(m, r, e, alpha);
           };
           if (!inside(rho0))
             continue;
@@ -102,13 +113,15 @@ namespace regolith::physics
             }
           const double top = rho0 + 0.9 * (lo - rho0);
           double       r   = top;
-          if (eos.pressure(top, e_at(top)) > p_ref)
+          if (materials.pressure(m, top, e_at(top), alpha) > p_ref)
             {
               lo = rho0, hi = top;
               for (unsigned int it = 0; it < 60; ++it)
                 {
                   const double mid = 0.5 * (lo + hi);
-                  (eos.pressure(mid, e_at(mid)) > p_ref ? hi : lo) = mid;
+                  (materials.pressure(m, mid, e_at(mid), alpha) > p_ref ? hi :
+                                                                          lo) =
+                    mid;
                 }
               r = hi;
             }
@@ -151,12 +164,12 @@ namespace regolith::physics
         return changed;
       for (unsigned int m = 0; m < layout.n_materials; ++m)
         {
-          const eos::EquationOfState &eos = *materials.eos[m];
-          const double                a_k = w[layout.volume_fraction(m)],
-                       m_k                = w[layout.partial_density(m)];
-          double lo, hi;
+          const double a_k   = w[layout.volume_fraction(m)],
+                       m_k   = w[layout.partial_density(m)];
+          const double alpha = 1. / (1. - porosity(materials, layout, m, w));
+          double       lo, hi;
           materials.trace_density_range(m, lo, hi);
-          if (!eos.is_condensed() ||
+          if (!materials.eos[m]->is_condensed() ||
               !(a_k < 0.5 * materials.present_fraction()) || !(m_k > 0.) ||
               !(m_k > hi * a_k))
             continue;
@@ -169,15 +182,20 @@ namespace regolith::physics
                        m_l = w[layout.partial_density(largest)];
           const double e_k = w[layout.partial_energy(m)] / m_k;
           double       rho = hi;
-          if (!eos.is_admissible(rho, e_k))
-            rho = eos.reference_density();
+          if (!materials.is_admissible(m, rho, e_k, alpha))
+            rho = materials.reference_density(m);
           const double da = m_k / rho - a_k;
-          if (!(m_l > 0.) || !eos.is_admissible(rho, e_k) ||
+          if (!(m_l > 0.) || !materials.is_admissible(m, rho, e_k, alpha) ||
               !(a_l - da >= resolved_fraction_of(materials, largest)))
             continue;
           const double e_l = w[layout.partial_energy(largest)] / m_l;
           const double p_l =
-            std::max(materials.eos[largest]->pressure(m_l / a_l, e_l), 0.);
+            std::max(materials.pressure(
+                       largest,
+                       m_l / a_l,
+                       e_l,
+                       1. / (1. - porosity(materials, layout, largest, w))),
+                     0.);
           if (!std::isfinite(p_l))
             continue;
           w[layout.volume_fraction(m)] += da;
@@ -242,12 +260,12 @@ namespace regolith::physics
         // From half the presence fraction: a point can hold it present.
         if (!(a_k >= 0.5 * a_present))
           continue;
-        const double e_k = energy_of(m, w);
-        if (m_k > 0. && materials.eos[m]->is_admissible(m_k / a_k, e_k))
+        const double e_k = energy_of(m, w), alpha = distension_of(m, w);
+        if (m_k > 0. && materials.is_admissible(m, m_k / a_k, e_k, alpha))
           {
             if (a_k >= a_resolved[m])
               {
-                p_sum += a_k * materials.eos[m]->pressure(m_k / a_k, e_k);
+                p_sum += a_k * materials.pressure(m, m_k / a_k, e_k, alpha);
                 a_sum += a_k;
                 donor[m] = true;
                 donor_mass += m_k;
@@ -282,21 +300,23 @@ namespace regolith::physics
           // from the largest material. A condensed material that cannot be
           // at p_ref there (below its cold curve: steel 1.5 % compressed
           // holds 0.8 GPa at e_min) goes to rho0.
-          const eos::EquationOfState &eos = *materials.eos[m];
-          double                      lo, hi;
+          const double alpha = distension_of(m, w);
+          double       lo, hi;
           materials.trace_density_range(m, lo, hi);
           const double most  = m_k / materials.minimum_volume_fraction;
           double       rho_k = std::min({std::max(m_k / a_k, lo), hi, most});
-          double       e_k   = eos.internal_energy(rho_k, p_ref);
-          if (!(e_k > eos.minimum_internal_energy(rho_k)) && eos.is_condensed())
+          double       e_k = materials.internal_energy(m, rho_k, p_ref, alpha);
+          if (!(e_k > materials.minimum_internal_energy(m, rho_k, alpha)) &&
+              materials.eos[m]->is_condensed())
             {
-              rho_k = std::min(eos.reference_density(), most);
-              e_k   = eos.internal_energy(rho_k, p_ref);
+              rho_k = std::min(materials.reference_density(m), most);
+              e_k   = materials.internal_energy(m, rho_k, p_ref, alpha);
             }
-          const double e_min = eos.minimum_internal_energy(rho_k);
+          const double e_min =
+            materials.minimum_internal_energy(m, rho_k, alpha);
           if (!std::isfinite(e_k) || !(e_k > e_min))
             e_k = e_min + 1e-6 * (std::abs(e_min) + 1.);
-          if (!eos.is_admissible(rho_k, e_k))
+          if (!materials.is_admissible(m, rho_k, e_k, alpha))
             return expanded;
           w[first_volume_fraction + largest] -= m_k / rho_k - a_k;
           a_k = m_k / rho_k;

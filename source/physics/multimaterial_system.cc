@@ -50,8 +50,10 @@ namespace regolith::physics
             !std::isfinite(w[first_partial_energy + m]))
           return false;
         if (a_k >= present_fraction() &&
-            (!(m_k > 0.) ||
-             !materials.eos[m]->is_admissible(m_k / a_k, energy_of(m, w))))
+            (!(m_k > 0.) || !materials.is_admissible(m,
+                                                     m_k / a_k,
+                                                     energy_of(m, w),
+                                                     distension_of(m, w))))
           return false;
       }
     return true;
@@ -71,13 +73,15 @@ namespace regolith::physics
         const double m_k = w_mean[first_partial_density + m];
         if (m_k > 0. && a_k >= present_fraction())
           {
-            const double rho_k = m_k / a_k, e_k = energy_of(m, w_mean);
+            const double rho_k = m_k / a_k, e_k = energy_of(m, w_mean),
+                         alpha = distension_of(m, w_mean);
             margin.energy[m] =
               1e-10 *
-              std::abs(e_k - materials.eos[m]->minimum_internal_energy(rho_k));
+              std::abs(e_k -
+                       materials.minimum_internal_energy(m, rho_k, alpha));
             margin.pressure_floor =
               std::min(margin.pressure_floor,
-                       materials.eos[m]->pressure(rho_k, e_k));
+                       materials.pressure(m, rho_k, e_k, alpha));
           }
       }
     return margin;
@@ -104,10 +108,12 @@ namespace regolith::physics
           continue;
         if (!(m_k > 0.))
           return false;
-        const double rho_k = m_k / a_k, e_k = energy_of(m, w);
-        if (!(e_k > materials.eos[m]->minimum_internal_energy(rho_k) +
+        const double rho_k = m_k / a_k, e_k = energy_of(m, w),
+                     alpha = distension_of(m, w);
+        if (!(e_k > materials.minimum_internal_energy(m, rho_k, alpha) +
                       margin.energy[m]) ||
-            !(materials.eos[m]->pressure(rho_k, e_k) >= margin.pressure_floor))
+            !(materials.pressure(m, rho_k, e_k, alpha) >=
+              margin.pressure_floor))
           return false;
       }
     return true;
@@ -160,11 +166,13 @@ namespace regolith::physics
         const Number a_resolved(resolved_fraction_of(materials, m));
         for (unsigned int q = 0; q < n; ++q)
           unraised[q] = thermo.c_k[m][q];
-        materials.eos[m]->positivity_wave_speed(n,
-                                                thermo.rho_k[m].data(),
-                                                thermo.e_k[m].data(),
-                                                thermo.p_k[m].data(),
-                                                thermo.c_k[m].data());
+        materials.positivity_wave_speed(m,
+                                        n,
+                                        thermo.rho_k[m].data(),
+                                        thermo.e_k[m].data(),
+                                        thermo.p_k[m].data(),
+                                        thermo.c_k[m].data(),
+                                        thermo.distension(materials, m));
         for (unsigned int q = 0; q < n; ++q)
           {
             // a_k = Y_k rho / rho_k.
@@ -207,17 +215,16 @@ namespace regolith::physics
                 Number(0.));
             // With strength, the longitudinal speed c_L^2 = c^2 + 4G/(3 rho)
             // where the solid carries stress (MaterialList::carries_stress():
-            // not below its fragment density).
-            const Number c_l2 =
-              materials.shear_modulus(m) > 0. ?
-                c_k * c_k + dealii::compare_and_apply_mask<
-                              dealii::SIMDComparison::greater_than_or_equal>(
-                              thermo.rho_k[m][q],
-                              Number(materials.fragment_densities[m]),
-                              Number(4. / 3. * materials.shear_modulus(m)) /
-                                thermo.rho_k[m][q],
-                              Number()) :
-                c_k * c_k;
+            // not below its fragment density), G the point's.
+            Number c_l2 = c_k * c_k;
+            if constexpr (strength_)
+              if (materials.shear_modulus(m) > 0.)
+                c_l2 += dealii::compare_and_apply_mask<
+                  dealii::SIMDComparison::greater_than_or_equal>(
+                  thermo.rho_k[m][q],
+                  Number(materials.fragment_densities[m]),
+                  Number(4. / 3.) * thermo.G_k[m][q] / thermo.rho_k[m][q],
+                  Number());
             c2 += dealii::compare_and_apply_mask<dealii::SIMDComparison::equal>(
               c_k,
               c_k,

@@ -81,17 +81,27 @@ namespace regolith::postprocess
           }
         for (unsigned int m = 0; m < n_materials; ++m)
           {
-            const auto  s   = physics::material_state(*materials, layout, m, w);
-            const auto &eos = *materials->eos[m];
-            double      p_m = 0., c_m = 0., T_m = std::nan("");
+            const auto s   = physics::material_state(*materials, layout, m, w);
+            double     p_m = 0., c_m = 0., T_m = std::nan("");
             if (s.density > 0.)
               {
-                eos.pressure_and_sound_speed(1,
-                                             &s.density,
-                                             &s.internal_energy,
-                                             &p_m,
-                                             &c_m);
-                eos.temperature(1, &s.density, &s.internal_energy, &T_m);
+                // At the grain density of a porous material
+                // (MaterialList::pressure()).
+                const double rho_s = materials->is_porous(m) ?
+                                       s.distension * s.density :
+                                       s.density;
+                const double alpha = s.distension;
+                materials->pressure_and_sound_speed(m,
+                                                    1,
+                                                    &s.density,
+                                                    &s.internal_energy,
+                                                    &p_m,
+                                                    &c_m,
+                                                    &alpha);
+                materials->eos[m]->temperature(1,
+                                               &rho_s,
+                                               &s.internal_energy,
+                                               &T_m);
               }
             // The mixture as the solver sees it: traces take no part
             // (MultiMaterialSystem::present_fraction()).
@@ -107,12 +117,13 @@ namespace regolith::postprocess
             out[first + 1]           = s.density;
             out[first + 2]           = p_m;
             out[first + 3]           = T_m;
-            // With strength: von Mises stress and plastic strain.
+            // With strength: von Mises stress, plastic strain, porosity,
+            // breakage.
             if (layout.strength)
               {
                 double             deviator[3][3];
                 const double       mass = w[layout.partial_density(m)];
-                const unsigned int at   = dim + 6 + 4 * n_materials + 2 * m;
+                const unsigned int at   = dim + 6 + 4 * n_materials + 4 * m;
                 out[at]                 = physics::material_deviator(*materials,
                                                      layout,
                                                      m,
@@ -120,6 +131,10 @@ namespace regolith::postprocess
                                                      deviator);
                 out[at + 1] = mass > 0. && materials->shear_modulus(m) > 0. ?
                                 w[layout.plastic_strain(m)] / mass :
+                                0.;
+                out[at + 2] = physics::porosity(*materials, layout, m, w);
+                out[at + 3] = mass > 0. && materials->is_porous(m) ?
+                                w[layout.breakage(m)] / mass :
                                 0.;
               }
           }
@@ -152,8 +167,10 @@ namespace regolith::postprocess
           names.push_back(quantity + material);
     if (materials && materials->has_strength())
       for (const auto &material : materials->names)
-        for (const std::string quantity :
-             {"equivalent_stress_", "plastic_strain_"})
+        for (const std::string quantity : {"equivalent_stress_",
+                                           "plastic_strain_",
+                                           "porosity_",
+                                           "breakage_"})
           names.push_back(quantity + material);
     return names;
   }
@@ -169,7 +186,7 @@ namespace regolith::postprocess
       kinds.push_back(component_is_part_of_vector);
     const unsigned int n_scalars =
       5 +
-      (materials ? (materials->has_strength() ? 6 : 4) * materials->size() : 0);
+      (materials ? (materials->has_strength() ? 8 : 4) * materials->size() : 0);
     for (unsigned int i = 0; i < n_scalars; ++i)
       kinds.push_back(component_is_scalar);
     return kinds;

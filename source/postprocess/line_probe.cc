@@ -132,7 +132,8 @@ namespace regolith::postprocess
                                               materials &&
                                                 materials->has_strength()};
     // VectorTools::point_values needs the number of components at compile
-    // time: the fluid systems, and those with strength (B'e, eps_p).
+    // time: the fluid systems, and those with strength (per material B'e,
+    // eps_p, phi, B, G, D: MultiMaterialLayout::n_history()).
     const auto states_of = [&](const auto n) {
       return point_states<decltype(n)::value>(mapping,
                                               dof_handler,
@@ -140,7 +141,7 @@ namespace regolith::postprocess
                                               points,
                                               cache);
     };
-    constexpr unsigned int nb = physics::n_distortion_components(dim) + 1;
+    constexpr unsigned int nb = physics::n_distortion_components(dim) + 5;
     std::vector<std::vector<double>> values;
     switch (n_materials == 0 ? dim + 2 : layout.n_components())
       {
@@ -187,7 +188,8 @@ namespace regolith::postprocess
       {
         out << ",stress_xx";
         for (const auto &name : materials->names)
-          out << ",equivalent_stress_" << name << ",plastic_strain_" << name;
+          out << ",equivalent_stress_" << name << ",plastic_strain_" << name
+              << ",porosity_" << name << ",breakage_" << name;
       }
     out << '\n';
     out << std::setprecision(10);
@@ -216,18 +218,21 @@ namespace regolith::postprocess
                 const auto s =
                   physics::material_state(*materials, layout, m, w.data());
                 out << ',' << s.volume_fraction << ',' << s.density << ','
-                    << (s.density > 0. ?
-                          materials->eos[m]->pressure(s.density,
-                                                      s.internal_energy) :
-                          0.);
+                    << (s.density > 0. ? s.pressure(*materials, m) : 0.);
               }
             if (layout.strength)
               {
-                // The mixture's sigma_xx: -p + G sum_k a_k s_k,xx / G_k
-                // (Reuss, paper A6b).
-                double       sigma_xx = -p, deviator[3][3];
+                // The mixture's sigma_xx: -p + G sum_k (a_k/a_s) s_k,xx/G_k
+                // over the solids carrying stress (Reuss, paper A6b;
+                // physics::mixture_shear_modulus()).
+                double       sigma_xx = -p, deviator[3][3], a_s = 0.;
                 const double G_mix =
                   physics::mixture_shear_modulus(*materials, layout, w.data());
+                for (unsigned int m = 0; m < n_materials; ++m)
+                  if (materials->carries_stress(m,
+                                                w[layout.volume_fraction(m)],
+                                                w[layout.partial_density(m)]))
+                    a_s += w[layout.volume_fraction(m)];
                 std::vector<double> equivalent(n_materials);
                 for (unsigned int m = 0; m < n_materials; ++m)
                   {
@@ -237,8 +242,9 @@ namespace regolith::postprocess
                                                                w.data(),
                                                                deviator);
                     if (equivalent[m] > 0.)
-                      sigma_xx += w[layout.volume_fraction(m)] * G_mix /
-                                  materials->shear_modulus(m) * deviator[0][0];
+                      sigma_xx += w[layout.volume_fraction(m)] / a_s * G_mix /
+                                  physics::shear_modulus(layout, m, w.data()) *
+                                  deviator[0][0];
                   }
                 out << ',' << sigma_xx;
                 for (unsigned int m = 0; m < n_materials; ++m)
@@ -247,6 +253,12 @@ namespace regolith::postprocess
                     out << ',' << equivalent[m] << ','
                         << (mass > 0. && materials->shear_modulus(m) > 0. ?
                               w[layout.plastic_strain(m)] / mass :
+                              0.)
+                        << ','
+                        << physics::porosity(*materials, layout, m, w.data())
+                        << ','
+                        << (mass > 0. && materials->is_porous(m) ?
+                              w[layout.breakage(m)] / mass :
                               0.);
                   }
               }

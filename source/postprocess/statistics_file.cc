@@ -35,11 +35,14 @@ namespace regolith::postprocess
            "min_density,max_density,min_pressure,max_pressure,n_cells";
     for (const auto &name : materials)
       out << ",mass_" << name << ",volume_" << name;
-    // With strength: the mass integral of each material's plastic strain
-    // (over its mass: the mass-weighted mean plastic strain).
+    // With strength, per material: the mass integral of its plastic strain
+    // (over its mass: the mass-weighted mean plastic strain), the energy
+    // it has dissipated (plastic work, compaction, breakage), and its
+    // compacted (phi0 - phi > 0.01) and damaged (B > 0.1) volumes.
     if (strength)
       for (const auto &name : materials)
-        out << ",plastic_strain_mass_" << name;
+        out << ",plastic_strain_mass_" << name << ",dissipated_energy_" << name
+            << ",compacted_volume_" << name << ",damaged_volume_" << name;
     // The energy balance: energy = kinetic + internal + stored elastic.
     out << ",kinetic_energy,internal_energy,stored_elastic_energy";
     out << '\n';
@@ -64,7 +67,7 @@ namespace regolith::postprocess
     // Layout of physics::MultiMaterialLayout: partial densities, energies,
     // volume fractions after the dim + 2 mixture components.
     // With strength, then per material its history (physics::
-    // MultiMaterialLayout), a_k rho_k eps_p the last of it.
+    // MultiMaterialLayout): B'e, then eps_p, phi, B, G, D.
     const unsigned int fluid = dim + 2 + 3 * n_materials;
     if (s.component_integrals.size() >= fluid)
       for (unsigned int m = 0; m < n_materials; ++m)
@@ -75,7 +78,14 @@ namespace regolith::postprocess
         const unsigned int n_history =
           (s.component_integrals.size() - fluid) / n_materials;
         for (unsigned int m = 0; m < n_materials; ++m)
-          out << ',' << s.component_integrals[fluid + (m + 1) * n_history - 1];
+          {
+            const unsigned int eps = fluid + (m + 1) * n_history - 5;
+            out << ',' << s.component_integrals[eps] << ','
+                << s.component_integrals[eps + 4] << ','
+                << (m < s.compacted_volume.size() ? s.compacted_volume[m] : 0.)
+                << ','
+                << (m < s.damaged_volume.size() ? s.damaged_volume[m] : 0.);
+          }
       }
     out << ',' << s.kinetic_energy << ','
         << s.energy - s.kinetic_energy - s.stored_energy << ','

@@ -305,25 +305,36 @@ namespace regolith::problem
         prm.leave_subsection();
         materials.solids.emplace_back();
         materials.shear_moduli.push_back(0.);
+        materials.porous.push_back(false);
+        materials.initial_porosities.push_back(0.);
+        materials.initial_breakages.push_back(0.);
         if (model != "hydrodynamic")
           {
-            check_input(model == "von Mises",
+            check_input(model == "von Mises" || model == "P-alpha" ||
+                          model == "breakage",
                         path + "/Constitutive model/Model",
-                        "hydrodynamic or von Mises in the DG solver ('" +
+                        "hydrodynamic, von Mises, P-alpha or breakage in the "
+                        "DG solver ('" +
                           model +
-                          "' runs in the material-point driver; porosity "
-                          "and breakage in the DG solver are not built yet)");
+                          "' runs in the material-point driver; epsilon-alpha "
+                          "in the DG solver is not built yet)");
             check_input(materials.eos.back()->is_condensed(),
                         path + "/Constitutive model/Model",
-                        "hydrodynamic for a gas: von Mises needs a "
-                        "condensed equation of state (Mie-Gruneisen, "
-                        "Tillotson, stiffened gas), got '" +
+                        "hydrodynamic for a gas: " + model +
+                          " needs a condensed equation of state "
+                          "(Mie-Gruneisen, Tillotson, stiffened gas), got '" +
                           materials.eos.back()->name() + "'");
             std::shared_ptr<const material::Material> solid =
               material::create(prm, path);
-            const auto &c = solid->constitutive_model();
-            materials.shear_moduli.back() =
-              c.response(c.initial_state(293., false)).shear_modulus;
+            const auto &c     = solid->constitutive_model();
+            const auto  state = c.initial_state(293., false);
+            // Both porous models have P = P_s(alpha rho, e)/alpha
+            // (MaterialList::pressure()); the initial G, phi0 and B0 are the
+            // model's initial state's.
+            materials.porous.back() = model == "P-alpha" || model == "breakage";
+            materials.initial_porosities.back() = state.porosity;
+            materials.initial_breakages.back()  = state.breakage;
+            materials.shear_moduli.back() = c.response(state).shear_modulus;
             // The system's EOS is the solid's own (the same parameters).
             materials.eos.back() = std::shared_ptr<const eos::EquationOfState>(
               solid,
@@ -396,10 +407,16 @@ namespace regolith::problem
         a[m] /= a_sum;
         if (!(fraction[m] > 0.) && f_present > 0.)
           state[m].pressure = p_present / f_present;
-        const double e = materials.eos[m]->internal_energy(state[m].density,
-                                                           state[m].pressure);
+        // A porous material starts at its initial porosity phi0.
+        const double phi0 =
+          materials.is_porous(m) ? materials.initial_porosities[m] : 0.;
+        const double alpha = 1. / (1. - phi0);
+        const double e     = materials.internal_energy(m,
+                                                   state[m].density,
+                                                   state[m].pressure,
+                                                   alpha);
         check_input(
-          materials.eos[m]->is_admissible(state[m].density, e),
+          materials.is_admissible(m, state[m].density, e, alpha),
           "Multi-material/Material " + std::to_string(m + 1) + "/Initial state",
           "inadmissible state (density " + std::to_string(state[m].density) +
             ", pressure " + std::to_string(state[m].pressure) +
@@ -413,9 +430,18 @@ namespace regolith::problem
         w[i_alpha + m]  = a[m];
         w[i_rho + m]    = a[m] * state[m].density;
         w[i_energy + m] = a[m] * state[m].density * e;
-        // Unstrained: B'e = I, no plastic strain.
+        // Unstrained: B'e = I, no plastic strain or dissipation; the initial
+        // porosity, breakage and shear modulus.
         for (unsigned int j = 0; j < 3 && where.strength; ++j)
           w[where.distortion(m, j)] = a[m] * state[m].density;
+        if (where.strength)
+          {
+            w[where.porosity(m)] = a[m] * state[m].density * phi0;
+            w[where.breakage(m)] =
+              a[m] * state[m].density * materials.initial_breakages[m];
+            w[where.shear_modulus(m)] =
+              a[m] * state[m].density * materials.shear_modulus(m);
+          }
         rho += w[i_rho + m];
         rho_e += w[i_energy + m];
       }

@@ -42,6 +42,9 @@ namespace regolith::dg
     /// The integral of every solution component (multi-material: partial
     /// densities give each material's mass, volume fractions its volume).
     std::vector<double> component_integrals;
+    /// With strength, per material: its volume compacted by more than 0.01
+    /// in porosity (phi0 - phi > 0.01) and damaged (breakage B > 0.1).
+    std::vector<double> compacted_volume, damaged_volume;
   };
 
   /// First inadmissible quadrature-point state found, if any.

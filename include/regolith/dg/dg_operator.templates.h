@@ -1344,12 +1344,19 @@ namespace regolith::dg
   {
     CellEvaluation phi(matrix_free);
     double         sums[n_components] = {};
-    // Kinetic and stored elastic energy, after the components.
-    double         energies[2]        = {};
-    double         min_rho            = std::numeric_limits<double>::max(),
-           max_rho                    = -std::numeric_limits<double>::max(),
-           min_p                      = std::numeric_limits<double>::max(),
-           max_p                      = -std::numeric_limits<double>::max();
+    // Kinetic and stored elastic energy, then per material its compacted
+    // and damaged volume.
+    constexpr unsigned int n_damage = []() {
+      if constexpr (System::has_strength)
+        return 2u * System::n_materials;
+      else
+        return 0u;
+    }();
+    double energies[2 + n_damage] = {};
+    double min_rho                = std::numeric_limits<double>::max(),
+           max_rho                = -std::numeric_limits<double>::max(),
+           min_p                  = std::numeric_limits<double>::max(),
+           max_p                  = -std::numeric_limits<double>::max();
     for (unsigned int cell = 0; cell < matrix_free.n_cell_batches(); ++cell)
       {
         phi.reinit(cell);
@@ -1362,18 +1369,24 @@ namespace regolith::dg
           matrix_free.n_active_entries_per_cell_batch(cell);
         for (unsigned int q = 0; q < n_q; ++q)
           {
-            const Number jxw = phi.JxW(q);
+            const Number jxw     = phi.JxW(q);
             Number       kinetic = Number(), stored = Number();
             for (unsigned int d = 0; d < dim; ++d)
               kinetic += values_m[q][State::first_momentum + d] *
                          values_m[q][State::first_momentum + d];
             kinetic = Number(0.5) * kinetic / values_m[q][State::density];
+            std::array<Number, n_damage> damage{};
             if constexpr (System::has_strength)
-              stored = system.stored_energy(values_m[q]);
+              {
+                stored = system.stored_energy(values_m[q]);
+                system.damage_fractions(values_m[q], damage.data());
+              }
             for (unsigned int v = 0; v < n_lanes; ++v)
               {
                 energies[0] += kinetic[v] * jxw[v];
                 energies[1] += stored[v] * jxw[v];
+                for (unsigned int i = 0; i < n_damage; ++i)
+                  energies[2 + i] += damage[i][v] * jxw[v];
                 for (unsigned int c = 0; c < n_components; ++c)
                   sums[c] += values_m[q][c][v] * jxw[v];
                 min_rho = std::min(min_rho, values_m[q][0][v]);
@@ -1388,13 +1401,21 @@ namespace regolith::dg
                                                                 n_components),
                                 comm,
                                 dealii::ArrayView<double>(sums, n_components));
-    dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(energies, 2),
-                                comm,
-                                dealii::ArrayView<double>(energies, 2));
+    dealii::Utilities::MPI::sum(
+      dealii::ArrayView<const double>(energies, 2 + n_damage),
+      comm,
+      dealii::ArrayView<double>(energies, 2 + n_damage));
     SolutionIntegrals<dim> result;
     result.kinetic_energy = energies[0];
     result.stored_energy  = energies[1];
-    result.mass           = sums[State::density];
+    if constexpr (System::has_strength)
+      {
+        result.compacted_volume.assign(energies + 2,
+                                       energies + 2 + System::n_materials);
+        result.damaged_volume.assign(energies + 2 + System::n_materials,
+                                     energies + 2 + n_damage);
+      }
+    result.mass = sums[State::density];
     for (unsigned int d = 0; d < dim; ++d)
       result.momentum[d] = sums[State::first_momentum + d];
     result.energy = sums[State::energy];

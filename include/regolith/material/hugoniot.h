@@ -37,4 +37,22 @@ namespace regolith::material
                  const PointState        &initial,
                  double                   velocity,
                  bool                     given_shock_velocity = false);
+
+  /**
+   * The end state of a steady shock at particle velocity @p velocity from
+   * @p initial (at rest) for a path-dependent model (breakage grows with
+   * the inelastic strain, so the state behind a shock depends on the path
+   * through it): the material is driven along the Rayleigh line in
+   * @p n_steps uniaxial-strain steps, v from v1 to v2 with the energy of a
+   * steady viscous shock, \f$e(v) = e_1 + P_{x1}(v_1 - v) + \tfrac12
+   * j^2 (v_1 - v)^2\f$, \f$j = u_p/(v_1 - v_2)\f$ (Zel'dovich & Raizer
+   * 1967, ch. VII), and v2 solves the momentum condition \f$P_{x2} =
+   * P_{x1} + j^2 (v_1 - v_2)\f$ as in solve_hugoniot(), which it equals
+   * for a path-independent model.
+   */
+  HugoniotState
+  solve_steady_shock(const ConstitutiveModel &model,
+                     const PointState        &initial,
+                     double                   velocity,
+                     unsigned int             n_steps = 200);
 } // namespace regolith::material

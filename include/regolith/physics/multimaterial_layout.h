@@ -2,6 +2,8 @@
 // SPDX-FileCopyrightText: 2026 the regolith authors
 #pragma once
 
+#include <deal.II/base/aligned_vector.h>
+
 #include <regolith/eos/equation_of_state.h>
 #include <regolith/material/material.h>
 
@@ -10,6 +12,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace regolith::physics
@@ -66,16 +69,207 @@ namespace regolith::physics
     std::vector<std::shared_ptr<const material::Material>> solids;
     std::vector<double>                                    shear_moduli;
 
-    /// Whether some material has strength (the run needs the system with
-    /// elastic distortion components).
+    /// Per material: whether it is porous (a P-alpha model): its density
+    /// in the system is the bulk density rho = rho_s/alpha, alpha = 1/(1 -
+    /// phi) its distension, phi carried as a history component.
+    std::vector<bool> porous;
+
+    bool
+    is_porous(const unsigned int m) const
+    {
+      return m < porous.size() && porous[m];
+    }
+
+    /// Whether some material has strength or porosity (the run needs the
+    /// system with history components: elastic distortion, plastic strain,
+    /// porosity).
     bool
     has_strength() const
     {
       return std::any_of(shear_moduli.begin(),
                          shear_moduli.end(),
-                         [](const double g) { return g > 0.; });
+                         [](const double g) { return g > 0.; }) ||
+             std::find(porous.begin(), porous.end(), true) != porous.end();
     }
 
+    /**
+     * @name Material m's equation of state at bulk density
+     * For a porous material with distension alpha the solid's at the grain
+     * density alpha rho, P = P_s(alpha rho, e)/alpha (Carroll & Holt 1972,
+     * JAP 43:1626; PHYSICS_NOTES §4), so c = c_s(alpha rho, e) at fixed
+     * alpha, e(rho, P) = e_s(alpha rho, alpha P), e_min(rho) = e_s,min(alpha
+     * rho); otherwise the EOS itself. Batched over @p n points (double or
+     * VectorizedNumber) with alpha per point (nullptr: 1); one virtual call
+     * per batch.
+     */
+    /// @{
+    template <typename T>
+    void
+    pressure(const unsigned int m,
+             const unsigned int n,
+             const T           *rho,
+             const T           *e,
+             T                 *p,
+             const T           *alpha) const
+    {
+      const bool porous_here = alpha && is_porous(m);
+      T         *rho_s       = const_cast<T *>(rho);
+      if (porous_here)
+        {
+          rho_s = porous_scratch<T>(n, 0);
+          for (unsigned int i = 0; i < n; ++i)
+            rho_s[i] = alpha[i] * rho[i];
+        }
+      // (The EOS's pressure alone is batched for VectorizedNumber only.)
+      if constexpr (std::is_same_v<T, VectorizedNumber>)
+        eos[m]->pressure(n, rho_s, e, p);
+      else
+        eos[m]->pressure_and_sound_speed(n,
+                                         rho_s,
+                                         e,
+                                         p,
+                                         porous_scratch<T>(n, 1));
+      if (porous_here)
+        for (unsigned int i = 0; i < n; ++i)
+          p[i] /= alpha[i];
+    }
+
+    template <typename T>
+    void
+    pressure_and_sound_speed(const unsigned int m,
+                             const unsigned int n,
+                             const T           *rho,
+                             const T           *e,
+                             T                 *p,
+                             T                 *c,
+                             const T           *alpha) const
+    {
+      if (!alpha || !is_porous(m))
+        return eos[m]->pressure_and_sound_speed(n, rho, e, p, c);
+      T *rho_s = porous_scratch<T>(n, 0);
+      for (unsigned int i = 0; i < n; ++i)
+        rho_s[i] = alpha[i] * rho[i];
+      eos[m]->pressure_and_sound_speed(n, rho_s, e, p, c);
+      for (unsigned int i = 0; i < n; ++i)
+        p[i] /= alpha[i];
+    }
+
+    template <typename T>
+    void
+    internal_energy(const unsigned int m,
+                    const unsigned int n,
+                    const T           *rho,
+                    const T           *p,
+                    T                 *e,
+                    const T           *alpha) const
+    {
+      if (!alpha || !is_porous(m))
+        return eos[m]->internal_energy(n, rho, p, e);
+      T *rho_s = porous_scratch<T>(n, 0), *p_s = porous_scratch<T>(n, 1);
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          rho_s[i] = alpha[i] * rho[i];
+          p_s[i]   = alpha[i] * p[i];
+        }
+      eos[m]->internal_energy(n, rho_s, p_s, e);
+    }
+
+    void
+    minimum_internal_energy(const unsigned int      m,
+                            const unsigned int      n,
+                            const VectorizedNumber *rho,
+                            VectorizedNumber       *e_min,
+                            const VectorizedNumber *alpha) const
+    {
+      if (!alpha || !is_porous(m))
+        return eos[m]->minimum_internal_energy(n, rho, e_min);
+      auto *rho_s = porous_scratch<VectorizedNumber>(n, 0);
+      for (unsigned int i = 0; i < n; ++i)
+        rho_s[i] = alpha[i] * rho[i];
+      eos[m]->minimum_internal_energy(n, rho_s, e_min);
+    }
+
+    /// The positivity wave speed (eos::EquationOfState::
+    /// positivity_wave_speed()) at bulk pressure @p p: |P|/(rho sqrt(2 (e -
+    /// e_min))) is the same in bulk and grain quantities.
+    void
+    positivity_wave_speed(const unsigned int      m,
+                          const unsigned int      n,
+                          const VectorizedNumber *rho,
+                          const VectorizedNumber *e,
+                          const VectorizedNumber *p,
+                          VectorizedNumber       *c,
+                          const VectorizedNumber *alpha) const
+    {
+      if (!alpha || !is_porous(m))
+        return eos[m]->positivity_wave_speed(n, rho, e, p, c);
+      auto *rho_s = porous_scratch<VectorizedNumber>(n, 0),
+           *p_s   = porous_scratch<VectorizedNumber>(n, 1);
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          rho_s[i] = alpha[i] * rho[i];
+          p_s[i]   = alpha[i] * p[i];
+        }
+      eos[m]->positivity_wave_speed(n, rho_s, e, p_s, c);
+    }
+
+    double
+    pressure(const unsigned int m,
+             const double       rho,
+             const double       e,
+             const double       alpha = 1.) const
+    {
+      return is_porous(m) ? eos[m]->pressure(alpha * rho, e) / alpha :
+                            eos[m]->pressure(rho, e);
+    }
+
+    double
+    internal_energy(const unsigned int m,
+                    const double       rho,
+                    const double       p,
+                    const double       alpha = 1.) const
+    {
+      return is_porous(m) ? eos[m]->internal_energy(alpha * rho, alpha * p) :
+                            eos[m]->internal_energy(rho, p);
+    }
+
+    double
+    minimum_internal_energy(const unsigned int m,
+                            const double       rho,
+                            const double       alpha = 1.) const
+    {
+      return eos[m]->minimum_internal_energy(is_porous(m) ? alpha * rho : rho);
+    }
+
+    bool
+    is_admissible(const unsigned int m,
+                  const double       rho,
+                  const double       e,
+                  const double       alpha = 1.) const
+    {
+      return eos[m]->is_admissible(is_porous(m) ? alpha * rho : rho, e);
+    }
+
+    /// The bulk reference density of material m: the EOS's rho0, divided by
+    /// the initial distension of a porous material.
+    double
+    reference_density(const unsigned int m) const
+    {
+      return eos[m]->reference_density() *
+             (m < initial_porosities.size() ? 1. - initial_porosities[m] : 1.);
+    }
+
+    /// Per material: the initial porosity phi0 of a porous material, 0
+    /// otherwise.
+    std::vector<double> initial_porosities;
+    /// Per material: the initial breakage B0 (the breakage model), else 0.
+    std::vector<double> initial_breakages;
+    /// @}
+
+    /// G of material m in its initial state (0 for a fluid): whether it is
+    /// a solid, and the G a point starts from. A point's G is carried with
+    /// it (physics::MultiMaterialLayout::shear_modulus(), set by the model:
+    /// G_s/alpha for P-alpha, eq. 13 for the breakage model).
     double
     shear_modulus(const unsigned int m) const
     {
@@ -131,7 +325,7 @@ namespace regolith::physics
       for (unsigned int m = 0; m < eos.size(); ++m)
         {
           resolved_fractions.push_back(resolved_fraction(m));
-          fragment_densities.push_back(eos[m]->reference_density() /
+          fragment_densities.push_back(reference_density(m) /
                                        trace_density_ratio);
         }
       energy_floors.clear();
@@ -159,9 +353,8 @@ namespace regolith::physics
     trace_density_range(const unsigned int m, double &lo, double &hi) const
     {
       const bool condensed = eos[m]->is_condensed();
-      lo = condensed ? eos[m]->reference_density() / trace_density_ratio : 0.;
-      hi =
-        condensed ? eos[m]->reference_density() * trace_density_ratio : 1e300;
+      lo = condensed ? reference_density(m) / trace_density_ratio : 0.;
+      hi = condensed ? reference_density(m) * trace_density_ratio : 1e300;
     }
 
     /// Volume fraction from which a present material's density and energy
@@ -186,6 +379,18 @@ namespace regolith::physics
         return resolved_fractions[m];
       return eos[m]->is_condensed() ? std::max(resolved_fraction(), 1e-4) :
                                       resolved_fraction();
+    }
+
+    /// Scratch array @p slot (0 or 1) of at least @p n entries for the
+    /// porous EOS calls (per thread, grown once).
+    template <typename T>
+    static T *
+    porous_scratch(const unsigned int n, const unsigned int slot)
+    {
+      static thread_local dealii::AlignedVector<T> scratch[2];
+      if (scratch[slot].size() < n)
+        scratch[slot].resize(n);
+      return scratch[slot].data();
     }
 
     /// resolved_fraction(m) of every material, kept by set_energy_floors()
@@ -214,7 +419,7 @@ namespace regolith::physics
       return shear_modulus(m) > 0. && a >= resolved_fraction(m) &&
              mass >= a * (m < fragment_densities.size() ?
                             fragment_densities[m] :
-                            eos[m]->reference_density() / trace_density_ratio);
+                            reference_density(m) / trace_density_ratio);
     }
   };
 
@@ -267,8 +472,11 @@ namespace regolith::physics
    * (MultiMaterialSystem): after (rho, rho u, rho E) come the n partial
    * densities, the n partial energies and the n volume fractions; with
    * strength, then per material its mass-weighted history: a_k rho_k B'e
-   * (n_distortion_components()) and a_k rho_k eps_p (equivalent plastic
-   * strain).
+   * (n_distortion_components()), then a_k rho_k times: eps_p (equivalent
+   * plastic strain), phi (porosity; 0 unless porous), B (breakage; 0 unless
+   * the breakage model), G (the shear modulus at the point as the model
+   * last set it; 0 for a fluid) and D (the energy dissipated per mass:
+   * plastic work, compaction, breakage).
    */
   struct MultiMaterialLayout
   {
@@ -278,7 +486,7 @@ namespace regolith::physics
     unsigned int
     n_history() const
     {
-      return strength ? n_distortion_components(dim) + 1 : 0;
+      return strength ? n_distortion_components(dim) + 5 : 0;
     }
     /// a_k rho_k B'e_j of material m (j < n_distortion_components(dim)).
     unsigned int
@@ -290,6 +498,26 @@ namespace regolith::physics
     plastic_strain(const unsigned int m) const
     {
       return distortion(m, n_distortion_components(dim));
+    }
+    unsigned int
+    porosity(const unsigned int m) const
+    {
+      return distortion(m, n_distortion_components(dim) + 1);
+    }
+    unsigned int
+    breakage(const unsigned int m) const
+    {
+      return distortion(m, n_distortion_components(dim) + 2);
+    }
+    unsigned int
+    shear_modulus(const unsigned int m) const
+    {
+      return distortion(m, n_distortion_components(dim) + 3);
+    }
+    unsigned int
+    dissipation(const unsigned int m) const
+    {
+      return distortion(m, n_distortion_components(dim) + 4);
     }
 
     unsigned int
@@ -316,6 +544,42 @@ namespace regolith::physics
 
 
   /**
+   * The porosity phi of material @p m at @p w: its history a_k rho_k phi
+   * over a_k rho_k, within [0, phi0] (compaction only lowers it; the bound
+   * keeps a polynomial's overshoot out); 0 for a material that is not
+   * porous or has no mass.
+   */
+  inline double
+  porosity(const MaterialList        &materials,
+           const MultiMaterialLayout &layout,
+           const unsigned int         m,
+           const double              *w)
+  {
+    const double mass = w[layout.partial_density(m)];
+    if (!layout.strength || !materials.is_porous(m) || !(mass > 0.))
+      return 0.;
+    return std::min(std::max(w[layout.porosity(m)] / mass, 0.),
+                    materials.initial_porosities[m]);
+  }
+
+
+  /**
+   * The shear modulus of material @p m at @p w: its history a_k rho_k G over
+   * a_k rho_k (not below 0); 0 without strength or mass.
+   */
+  inline double
+  shear_modulus(const MultiMaterialLayout &layout,
+                const unsigned int         m,
+                const double              *w)
+  {
+    const double mass = w[layout.partial_density(m)];
+    if (!layout.strength || !(mass > 0.))
+      return 0.;
+    return std::max(w[layout.shear_modulus(m)] / mass, 0.);
+  }
+
+
+  /**
    * Stored elastic energy per unit volume of the mixture at @p w, sum_k a_k
    * (G_k/2)(tr B'e_k - 3) (the neo-Hookean energy of material::VonMises),
    * over the materials with strength and a positive mass; 0 without
@@ -334,7 +598,7 @@ namespace regolith::physics
     for (unsigned int m = 0; m < layout.n_materials; ++m)
       {
         const double mass = w[layout.partial_density(m)];
-        const double G    = materials.shear_modulus(m);
+        const double G    = shear_modulus(layout, m, w);
         if (materials.carries_stress(m, w[layout.volume_fraction(m)], mass))
           {
             const unsigned int n = n_distortion_components(layout.dim);
@@ -354,30 +618,29 @@ namespace regolith::physics
 
 
   /**
-   * The Reuss mean shear modulus of the mixture at @p w (paper A6b, as
-   * MultiMaterialSystem::stress_deviator()): 1/G = sum_k a_k/G_k over the
-   * solids that carry stress; 0 where a material without shear stiffness
-   * (a fluid, a fragmented solid) has a volume fraction of at least
-   * @p softening_fraction.
+   * The mixture's shear modulus at @p w as MultiMaterialSystem::
+   * stress_deviator(): the Reuss mean G_s of the solids that carry stress
+   * (paper A6b), softened by the fraction f = 1 - a_s without shear
+   * stiffness as G_s max(0, 1 - 2 f) (self-consistent estimate, Budiansky
+   * 1965).
    */
   inline double
   mixture_shear_modulus(const MaterialList        &materials,
                         const MultiMaterialLayout &layout,
-                        const double              *w,
-                        const double               softening_fraction = 1e-4)
+                        const double              *w)
   {
-    double compliance = 0.;
+    double a_s = 0., compliance = 0.;
     for (unsigned int m = 0; m < layout.n_materials; ++m)
       {
         const double a = w[layout.volume_fraction(m)];
         if (materials.carries_stress(m, a, w[layout.partial_density(m)]))
-          compliance += a / materials.shear_modulus(m);
-        else if (a >= softening_fraction &&
-                 (materials.shear_modulus(m) == 0. ||
-                  a >= materials.resolved_fraction(m)))
-          return 0.;
+          {
+            a_s += a;
+            compliance += a / std::max(shear_modulus(layout, m, w), 1e-300);
+          }
       }
-    return compliance > 0. ? 1. / compliance : 0.;
+    return compliance > 0. ? std::max(0., 2. * a_s - 1.) * a_s / compliance :
+                             0.;
   }
 
 
@@ -399,7 +662,7 @@ namespace regolith::physics
       for (double &v : row)
         v = 0.;
     const double mass = w[layout.partial_density(m)];
-    const double G    = materials.shear_modulus(m);
+    const double G    = shear_modulus(layout, m, w);
     if (!layout.strength || !(mass > 0.) ||
         !materials.carries_stress(m, w[layout.volume_fraction(m)], mass))
       return 0.;
@@ -428,6 +691,15 @@ namespace regolith::physics
   struct MaterialPointState
   {
     double volume_fraction = 0., density = 0., internal_energy = 0.;
+    /// Distension alpha = 1/(1 - phi) of a porous material, else 1.
+    double distension = 1.;
+
+    /// The pressure of this state (MaterialList::pressure()).
+    double
+    pressure(const MaterialList &materials, const unsigned int m) const
+    {
+      return materials.pressure(m, density, internal_energy, distension);
+    }
   };
 
   /**
@@ -454,6 +726,7 @@ namespace regolith::physics
     if (!(mass > 0. && s.volume_fraction > 0.))
       return s;
     s.density             = mass / s.volume_fraction;
+    s.distension          = 1. / (1. - porosity(materials, layout, m, w));
     double       energy   = w[layout.partial_energy(m)];
     const double presence = materials.present_fraction();
     bool         alone    = s.volume_fraction >= presence;
@@ -495,8 +768,7 @@ namespace regolith::physics
         const MaterialPointState s = material_state(materials, layout, m, w);
         if (s.density > 0. && s.volume_fraction >= materials.present_fraction())
           {
-            p += s.volume_fraction *
-                 materials.eos[m]->pressure(s.density, s.internal_energy);
+            p += s.volume_fraction * s.pressure(materials, m);
             a += s.volume_fraction;
           }
       }

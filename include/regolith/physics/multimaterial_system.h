@@ -68,8 +68,9 @@ namespace regolith::physics
     static constexpr bool         has_strength = strength_;
     static constexpr unsigned int n_distortion =
       strength_ ? n_distortion_components(dim) : 0;
-    /// Components per material after the volume fractions: B'e, eps_p.
-    static constexpr unsigned int n_history = strength_ ? n_distortion + 1 : 0;
+    /// Components per material after the volume fractions: B'e, eps_p,
+    /// phi, B, G, D (each times a_k rho_k; physics::MultiMaterialLayout).
+    static constexpr unsigned int n_history = strength_ ? n_distortion + 5 : 0;
     using State                             = ConservedState<dim>;
     static constexpr unsigned int first_partial_density = dim + 2;
     static constexpr unsigned int first_partial_energy =
@@ -110,6 +111,19 @@ namespace regolith::physics
       /// (stress_deviator()).
       dealii::AlignedVector<Gradient>                        deviator;
       std::array<dealii::AlignedVector<Number>, n_materials> distortion_rate;
+      /// With strength: per material its distension alpha = 1/(1 - phi)
+      /// (1 where it is not porous; MaterialList::pressure()) and its shear
+      /// modulus (shear_modulus_at()).
+      std::array<dealii::AlignedVector<Number>, n_materials> alpha_k, G_k;
+
+      /// alpha_k of material m for the EOS calls of MaterialList, nullptr
+      /// where m is not porous.
+      const Number *
+      distension(const MaterialList &materials, const unsigned int m) const
+      {
+        return strength_ && materials.is_porous(m) ? alpha_k[m].data() :
+                                                     nullptr;
+      }
 
       void
       resize(const unsigned int n)
@@ -121,6 +135,10 @@ namespace regolith::physics
           {
             deviator.resize(n);
             for (auto &v : distortion_rate)
+              v.resize(n);
+            for (auto &v : alpha_k)
+              v.resize(n);
+            for (auto &v : G_k)
               v.resize(n);
           }
         for (unsigned int m = 0; m < n_materials; ++m)
@@ -147,12 +165,17 @@ namespace regolith::physics
         for (unsigned int m = 0; m < n_materials; ++m)
           names.push_back(prefix + materials.names[m]);
       static const char *const axes[6] = {"xx", "yy", "zz", "xy", "xz", "yz"};
+      static const char *const history_names[5] = {"partial_plastic_strain_",
+                                                   "partial_porosity_",
+                                                   "partial_breakage_",
+                                                   "partial_shear_modulus_",
+                                                   "partial_dissipation_"};
       for (unsigned int m = 0; m < n_materials; ++m)
         for (unsigned int j = 0; j < n_history; ++j)
           names.push_back(
             (j < n_distortion ?
                std::string("partial_distortion_") + axes[j] + "_" :
-               std::string("partial_plastic_strain_")) +
+               std::string(history_names[j - n_distortion])) +
             materials.names[m]);
       return names;
     }
@@ -192,10 +215,12 @@ namespace regolith::physics
         u[q] = velocity<dim>(w(q));
       material_states(n, w, thermo);
       for (unsigned int m = 0; m < n_materials; ++m)
-        materials.eos[m]->pressure(n,
-                                   thermo.rho_k[m].data(),
-                                   thermo.e_k[m].data(),
-                                   thermo.p_k[m].data());
+        materials.pressure(m,
+                           n,
+                           thermo.rho_k[m].data(),
+                           thermo.e_k[m].data(),
+                           thermo.p_k[m].data(),
+                           thermo.distension(materials, m));
       mixture_pressure(n, w, thermo, p);
       if constexpr (strength_)
         stress_deviator(n, w, thermo);
@@ -212,11 +237,13 @@ namespace regolith::physics
     {
       material_states(n, w, thermo);
       for (unsigned int m = 0; m < n_materials; ++m)
-        materials.eos[m]->pressure_and_sound_speed(n,
-                                                   thermo.rho_k[m].data(),
-                                                   thermo.e_k[m].data(),
-                                                   thermo.p_k[m].data(),
-                                                   thermo.c_k[m].data());
+        materials.pressure_and_sound_speed(m,
+                                           n,
+                                           thermo.rho_k[m].data(),
+                                           thermo.e_k[m].data(),
+                                           thermo.p_k[m].data(),
+                                           thermo.c_k[m].data(),
+                                           thermo.distension(materials, m));
       mixture_pressure(n, w, thermo, p);
       if constexpr (strength_)
         stress_deviator(n, w, thermo);
@@ -349,6 +376,30 @@ namespace regolith::physics
                         a * Number(materials.fragment_densities[m]));
     }
 
+    /// Porosity phi of material m at @p w (physics::porosity(): within [0,
+    /// phi0]); 0 where m is not porous.
+    Number
+    porosity_at(const StateTensor &w, const unsigned int m) const
+    {
+      if (!strength_ || !materials.is_porous(m))
+        return Number();
+      return std::min(
+        std::max(w[first_history + m * n_history + n_distortion + 1] /
+                   std::max(w[first_partial_density + m], Number(1e-300)),
+                 Number()),
+        Number(materials.initial_porosities[m]));
+    }
+
+    /// Shear modulus of material m at @p w: its history a_k rho_k G over
+    /// a_k rho_k (physics::shear_modulus()).
+    Number
+    shear_modulus_at(const StateTensor &w, const unsigned int m) const
+    {
+      return std::max(w[first_history + m * n_history + n_distortion + 3] /
+                        std::max(w[first_partial_density + m], Number(1e-300)),
+                      Number());
+    }
+
     /// (det H)^(-1/3) of material m's H = a_k rho_k B'e at @p w: H times it
     /// is the isochoric B'e (physics::distortion_determinant()).
     Number
@@ -357,9 +408,24 @@ namespace regolith::physics
       Number H[n_distortion];
       for (unsigned int j = 0; j < n_distortion; ++j)
         H[j] = w[first_history + m * n_history + j];
-      return std::pow(std::max(distortion_determinant(H, n_distortion),
-                               Number(1e-300)),
-                      -1. / 3.);
+      const Number det =
+        std::max(distortion_determinant(H, n_distortion), Number(1e-300));
+      // det H = m^3 det B'e with det B'e near 1: Newton for y = x^(-1/3) on
+      // x = det H / m^3 from y = 1 (y <- y (4 - x y^3)/3, quadratic), then
+      // y / m; std::pow in the lanes it has not reached to 1e-14 (a point
+      // far from det B'e = 1, or without mass).
+      const Number mass =
+        std::max(w[first_partial_density + m], Number(1e-300));
+      const Number x = det / (mass * mass * mass);
+      Number       y(1.);
+      for (unsigned int it = 0; it < 4; ++it)
+        y = y * (Number(4.) - x * y * y * y) * Number(1. / 3.);
+      y /= mass;
+      const Number residual = std::abs(det * y * y * y - Number(1.));
+      for (unsigned int v = 0; v < n_simd_lanes; ++v)
+        if (!(residual[v] < 1e-14))
+          y[v] = std::pow(det[v], -1. / 3.);
+      return y;
     }
 
     /// Stored elastic energy per unit volume (physics::stored_elastic_energy())
@@ -378,13 +444,41 @@ namespace regolith::physics
                 dealii::SIMDComparison::greater_than_or_equal>(
                 stress_margin(m, w),
                 Number(),
-                w[first_volume_fraction + m] *
-                  Number(0.5 * materials.shear_modulus(m)) *
+                w[first_volume_fraction + m] * Number(0.5) *
+                  shear_modulus_at(w, m) *
                   ((w[h] + w[h + 1] + w[h + 2]) * isochoric_scale(w, m) -
                    Number(3.)),
                 Number());
             }
       return W;
+    }
+
+    /// Per material m at @p w, into fractions[m] and fractions[n_materials
+    /// + m]: its volume fraction where it is compacted (phi0 - phi > 0.01)
+    /// and where it is damaged (B > 0.1), 0 elsewhere and where it is not
+    /// porous (the integrands of dg::SolutionIntegrals::compacted_volume and
+    /// damaged_volume).
+    void
+    damage_fractions(const StateTensor &w, Number *fractions) const
+    {
+      for (unsigned int m = 0; m < n_materials; ++m)
+        {
+          fractions[m] = fractions[n_materials + m] = Number();
+          if (!strength_ || !materials.is_porous(m))
+            continue;
+          const Number a = w[first_volume_fraction + m];
+          const Number B =
+            w[first_history + m * n_history + n_distortion + 2] /
+            std::max(w[first_partial_density + m], Number(1e-300));
+          fractions[m] = dealii::compare_and_apply_mask<
+            dealii::SIMDComparison::greater_than>(
+            Number(materials.initial_porosities[m]) - porosity_at(w, m),
+            Number(0.01),
+            a,
+            Number());
+          fractions[n_materials + m] = dealii::compare_and_apply_mask<
+            dealii::SIMDComparison::greater_than>(B, Number(0.1), a, Number());
+        }
     }
 
     /// Each material's sound speed raised to its EOS's wave-speed bound,
@@ -476,14 +570,19 @@ namespace regolith::physics
               rho_ghost[q] = thermo.rho_k[m][q] * rho_g[q] / thermo.rho[q];
               p_ghost[q]   = thermo.p_k[m][q] + (p_g[q] - p_m[q]);
             }
-          materials.eos[m]->internal_energy(n,
-                                            rho_ghost.data(),
-                                            p_ghost.data(),
-                                            e_ghost.data());
-          materials.eos[m]->internal_energy(n,
-                                            thermo.rho_k[m].data(),
-                                            thermo.p_k[m].data(),
-                                            e_roundtrip.data());
+          const Number *alpha = thermo.distension(materials, m);
+          materials.internal_energy(m,
+                                    n,
+                                    rho_ghost.data(),
+                                    p_ghost.data(),
+                                    e_ghost.data(),
+                                    alpha);
+          materials.internal_energy(m,
+                                    n,
+                                    thermo.rho_k[m].data(),
+                                    thermo.p_k[m].data(),
+                                    e_roundtrip.data(),
+                                    alpha);
           for (unsigned int q = 0; q < n; ++q)
             {
               const StateTensor w_q = w_m(q);
@@ -497,8 +596,11 @@ namespace regolith::physics
               w[first_partial_energy + m]  = y * rho_g[q] * e_k;
               w[State::energy] += y * rho_g[q] * e_k;
               for (unsigned int v = 0; v < n_simd_lanes; ++v)
-                if (!(e_k[v] > materials.eos[m]->minimum_internal_energy(
-                                 rho_ghost[q][v])))
+                if (!(e_k[v] >
+                      materials.minimum_internal_energy(m,
+                                                        rho_ghost[q][v],
+                                                        alpha ? alpha[q][v] :
+                                                                1.)))
                   bad[v] = true;
             }
         }
@@ -575,9 +677,11 @@ namespace regolith::physics
         }
       for (unsigned int m = 0; m < n_materials; ++m)
         {
-          materials.eos[m]->minimum_internal_energy(n,
-                                                    thermo.rho_k[m].data(),
-                                                    e_roundtrip.data());
+          materials.minimum_internal_energy(m,
+                                            n,
+                                            thermo.rho_k[m].data(),
+                                            e_roundtrip.data(),
+                                            thermo.distension(materials, m));
           for (unsigned int q = 0; q < n; ++q)
             {
               const StateTensor w_q = w(q);
@@ -759,6 +863,14 @@ namespace regolith::physics
       return physics::material_state(materials, layout(), m, w).internal_energy;
     }
 
+    /// The distension alpha = 1/(1 - phi) of material m in @p w (1 where
+    /// it is not porous).
+    double
+    distension_of(const unsigned int m, const double *w) const
+    {
+      return 1. / (1. - physics::porosity(materials, layout(), m, w));
+    }
+
     /// rho_k and e_k of each material at the points (guarded divisions).
     template <typename Values>
     void
@@ -785,6 +897,21 @@ namespace regolith::physics
                 Number(present_fraction()),
                 Number(1.),
                 Number(0.));
+              if constexpr (strength_)
+                {
+                  if (materials.is_porous(m))
+                    thermo.alpha_k[m][q] =
+                      Number(1.) / (Number(1.) - porosity_at(w_q, m));
+                  // The point's G where m carries stress; its initial G
+                  // where its history is a ratio of small numbers.
+                  if (materials.shear_modulus(m) > 0.)
+                    thermo.G_k[m][q] = dealii::compare_and_apply_mask<
+                      dealii::SIMDComparison::greater_than_or_equal>(
+                      stress_margin(m, w_q),
+                      Number(),
+                      shear_modulus_at(w_q, m),
+                      Number(materials.shear_modulus(m)));
+                }
             }
           // Where one material alone is present and the mixture's internal
           // energy is reliable, its energy from that less the traces'
@@ -860,16 +987,18 @@ namespace regolith::physics
     }
 
     /**
-     * thermo.deviator and thermo.distortion_rate by the Reuss (iso-stress)
-     * mixing of paper A6b: 1/G = sum_k a_k/G_k over the materials in the
-     * cell, s = G sum_k a_k s_k/G_k = G sum_k a_k dev(B'e_k), and material k
-     * distorted by L_k = (G/G_k) L. Then the stress power s : D equals the
-     * rate of the stored energy sum_k a_k G_k/2 (tr B'e_k - 3). A material
-     * counts from the volume fraction shear_softening_fraction; one without
-     * shear stiffness there (a fluid, a solid below its fragment density)
-     * makes G = 0: a cell cut by a free surface carries no shear stress and
-     * the gas's velocity noise does not distort the solid. Materials that
-     * do not count (traces) are not distorted.
+     * thermo.deviator and thermo.distortion_rate: the Reuss (iso-stress)
+     * mixing of paper A6b over the solids that carry stress, 1/G_s =
+     * sum_k (a_k/a_s)/G_k with a_s = sum_k a_k, softened by the rest of the
+     * cell (fluids, fragmented solids, traces: a fraction f = 1 - a_s
+     * without shear stiffness) as the self-consistent estimate for
+     * spherical voids (Budiansky 1965, JMPS 13:223; its nu = 1/5 form),
+     * G = G_s max(0, 1 - 2 f). Then s = G sum_k (a_k/a_s) dev(B'e_k), and
+     * material k is distorted by L_k = G/(a_s G_k) L, so that the stress
+     * power s : D equals the rate of the stored energy sum_k a_k G_k/2
+     * (tr B'e_k - 3). A fluid diffused into a solid (1 %) softens it by
+     * 2 %; a cell cut by a free surface with half or more gas carries no
+     * shear stress, and the gas's velocity noise does not distort the solid.
      */
     template <typename Values>
     void
@@ -880,45 +1009,33 @@ namespace regolith::physics
       for (unsigned int q = 0; q < n; ++q)
         {
           const StateTensor w_q = w(q);
-          // Reuss compliance of the solids that carry stress, and 1 where a
-          // material without shear stiffness counts.
-          Number compliance = Number(), soft = Number();
+          // Per solid: 1 where it carries stress; the carrying fraction
+          // a_s and its Reuss compliance a_s/G_s.
+          std::array<Number, n_materials> carries;
+          Number                          a_s = Number(), compliance = Number();
           for (unsigned int m = 0; m < n_materials; ++m)
             {
-              // A solid that does not carry stress counts as soft only if
-              // resolved (fragmented), not as a trace.
-              const double threshold =
-                materials.shear_modulus(m) > 0. ?
-                  std::max(shear_softening_fraction,
-                           materials.resolved_fraction(m)) :
-                  shear_softening_fraction;
-              const Number a      = w_q[first_volume_fraction + m];
-              const Number counts = dealii::compare_and_apply_mask<
-                dealii::SIMDComparison::greater_than_or_equal>(a,
-                                                               Number(
-                                                                 threshold),
-                                                               Number(1.),
-                                                               Number());
-              if (materials.shear_modulus(m) > 0.)
-                {
-                  const Number carries = dealii::compare_and_apply_mask<
-                    dealii::SIMDComparison::greater_than_or_equal>(
-                    stress_margin(m, w_q),
-                    Number(),
-                    Number(1.),
-                    Number());
-                  compliance +=
-                    carries * a * Number(1. / materials.shear_modulus(m));
-                  soft = std::max(soft, counts * (Number(1.) - carries));
-                }
-              else
-                soft = std::max(soft, counts);
+              carries[m] = Number();
+              if (!(materials.shear_modulus(m) > 0.))
+                continue;
+              carries[m] = dealii::compare_and_apply_mask<
+                dealii::SIMDComparison::greater_than_or_equal>(
+                stress_margin(m, w_q),
+                Number(),
+                Number(1.),
+                Number());
+              const Number a = carries[m] * w_q[first_volume_fraction + m];
+              a_s += a;
+              compliance += a / std::max(thermo.G_k[m][q], Number(1e-300));
             }
-          const Number G = dealii::compare_and_apply_mask<
+          // G/a_s = (1 - 2 f)/compliance, f = 1 - a_s; 0 where nothing
+          // carries stress.
+          const Number G_per_fraction = dealii::compare_and_apply_mask<
             dealii::SIMDComparison::greater_than>(
-            compliance * (Number(1.) - soft),
+            compliance,
             Number(),
-            Number(1.) / std::max(compliance, Number(1e-300)),
+            std::max(Number(2.) * a_s - Number(1.), Number()) /
+              std::max(compliance, Number(1e-300)),
             Number());
           Gradient s;
           for (unsigned int m = 0; m < n_materials; ++m)
@@ -926,17 +1043,12 @@ namespace regolith::physics
               thermo.distortion_rate[m][q] = Number();
               if (!(materials.shear_modulus(m) > 0.))
                 continue;
-              const unsigned int h       = first_history + m * n_history;
-              const Number       carries = dealii::compare_and_apply_mask<
-                dealii::SIMDComparison::greater_than_or_equal>(
-                stress_margin(m, w_q),
-                Number(),
-                Number(1.),
-                Number());
+              const unsigned int h = first_history + m * n_history;
               thermo.distortion_rate[m][q] =
-                carries * G * Number(1. / materials.shear_modulus(m));
-              // G a_k (det H)^(-1/3) where m carries stress, else 0.
-              const Number factor = carries * G *
+                carries[m] * G_per_fraction /
+                std::max(thermo.G_k[m][q], Number(1e-300));
+              // G (a_k/a_s) (det H)^(-1/3) where m carries stress, else 0.
+              const Number factor = carries[m] * G_per_fraction *
                                     w_q[first_volume_fraction + m] *
                                     isochoric_scale(w_q, m);
               const Number third =
@@ -958,11 +1070,6 @@ namespace regolith::physics
           thermo.deviator[q] = s;
         }
     }
-
-    /// The volume fraction from which a material counts in the Reuss mean
-    /// of stress_deviator() (the resolved fraction of a condensed
-    /// material, MaterialList::resolved_fraction()).
-    static constexpr double shear_softening_fraction = 1e-4;
 
     /// sqrt(sum Y_k c_k^2) over the materials whose c_k is a number: a
     /// trace material in an inadmissible state (which the limiter keeps out
