@@ -765,9 +765,13 @@ namespace regolith::physics
               continue;
             if (carrying[i])
               {
+                // Without strength (molten: G = 0) it is stress-free, B'e = I.
                 for (unsigned int j = 0; j < n_distortion; ++j)
                   w[q][h + j][v] =
-                    mass * B[distortion_row(j)][distortion_column(j)];
+                    mass * (G > 0. ?
+                              B[distortion_row(j)][distortion_column(j)] :
+                            distortion_row(j) == distortion_column(j) ? 1. :
+                                                                        0.);
                 w[q][h_G][v] = mass * G;
               }
             w[q][h_eps][v] = mass * states[i].plastic_strain;

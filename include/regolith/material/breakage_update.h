@@ -47,6 +47,11 @@ namespace regolith::material
       solid(phi, P_s, c_s);
       return (1. - phi) * P_s;
     };
+    // Strength vanishes with melt: G and Y times the share retained at the
+    // trial state (MaterialCore::strength_retained()).
+    const double retained =
+      this->strength_retained(rho / (1. - phi_old), e_eos, P_of(phi_old));
+    W *= retained;
 
     double phi = phi_old, phi_c = phi_old, B = B_old, dgamma = 0., G = 0.;
     double Y = 0., P_s_c = 0.;
@@ -70,8 +75,8 @@ namespace regolith::material
         const double eps_c = eps_v_of(phi_c);
         double       c_s;
         solid(phi_c, P_s_c, c_s);
-        G      = shear_modulus(eps_c, phi_c, B_old);
-        Y      = yield_stress((1. - phi_c) * P_s_c, eps_c);
+        G      = retained * shear_modulus(eps_c, phi_c, B_old);
+        Y      = retained * yield_stress((1. - phi_c) * P_s_c, eps_c);
         Be     = Be_trial;
         dgamma = ed::return_to_yield(Be, G, Y);
         // Shear-driven porosity, eq. (10c), dilatancy bounded by friction.
@@ -102,7 +107,7 @@ namespace regolith::material
               B_old :
               p.b - (p.b - B_old) *
                       std::exp(-p.beta_B * breakage_weight(phi_c) * d_eff);
-        W = 0.5 * shear_modulus(eps_v_of(phi_new), phi_new, B) *
+        W = 0.5 * retained * shear_modulus(eps_v_of(phi_new), phi_new, B) *
             (dealii::trace(Be) - 3.);
         const bool settled = std::abs(phi_new - phi) <= 1e-14;
         phi                = phi_new;
@@ -113,7 +118,7 @@ namespace regolith::material
     // Final state.
     e_eos              = e - W / rho;
     const double eps_v = eps_v_of(phi);
-    const double G_end = shear_modulus(eps_v, phi, B);
+    const double G_end = retained * shear_modulus(eps_v, phi, B);
     double       P_s, c_s;
     solid(phi, P_s, c_s);
     const double P = (1. - phi) * P_s;
@@ -131,8 +136,8 @@ namespace regolith::material
     // rho Dis = Y Gamma - P_s dphi + E_B dB with
     // E_B = -dW/dB = (alpha_1 - 3)/2 (1 - a) g0 zeta (1-phi)^3 (1+eps) eps.
     const double a   = transition(eps_v);
-    const double E_B = 0.5 * (dealii::trace(Be) - 3.) * (1. - a) * p.zeta *
-                       std::max(granular_modulus(eps_v, phi, 0.), 0.);
+    const double E_B = 0.5 * retained * (dealii::trace(Be) - 3.) * (1. - a) *
+                       p.zeta * std::max(granular_modulus(eps_v, phi, 0.), 0.);
     r.dissipation_increment =
       (Y * dgamma - P_s_c * (phi - phi_old) + E_B * (B - B_old)) / rho;
     this->thermal_response(r.solid_density, e_eos, r);

@@ -115,8 +115,18 @@ namespace regolith::material
         ed::push_forward(ed::relative_deformation(k.velocity_gradient,
                                                   k.time_step),
                          s.distortion);
-      const double G      = parameters.shear_modulus / alpha;
-      const double Y      = parameters.yield_strength / alpha;
+      // Strength vanishes with melt (MaterialCore::strength_retained()).
+      double retained = 1.;
+      {
+        const double W_trial = 0.5 * parameters.shear_modulus / alpha *
+                               (dealii::trace(s.distortion) - 3.);
+        double P_t, c_t;
+        this->solid_pressure(alpha * rho, e - W_trial / rho, P_t, c_t);
+        retained =
+          this->strength_retained(alpha * rho, e - W_trial / rho, P_t / alpha);
+      }
+      const double G      = retained * parameters.shear_modulus / alpha;
+      const double Y      = retained * parameters.yield_strength / alpha;
       const double dgamma = ed::return_to_yield(s.distortion, G, Y);
       const double W      = 0.5 * G * (dealii::trace(s.distortion) - 3.);
       const double e_eos  = e - W / rho;

@@ -119,6 +119,22 @@ namespace regolith::material
       r.melt_fraction = melt.melt_fraction(r.pressure, r.temperature);
     }
 
+    /**
+     * The share of its strength (G and Y) a solid keeps at grain density
+     * @p rho_s, EOS energy @p e_eos and pressure @p P: 1 - the melt
+     * fraction, falling linearly from the solidus to the liquidus
+     * (MeltCurves; the strength vanishes with melt, doc/materials.md).
+     */
+    double
+    strength_retained(const double rho_s,
+                      const double e_eos,
+                      const double P) const
+    {
+      return 1. - melt.melt_fraction(P,
+                                     thermal.temperature(e_eos -
+                                                         cold_energy(rho_s)));
+    }
+
     /// The EOS energy at (rho_s, T).
     double
     energy_at_temperature(const double rho_s, const double T) const

@@ -115,8 +115,13 @@ namespace regolith::material
         }
       const double phi_new = 1. - 1. / alpha;
 
-      const double G      = parameters.shear_modulus / alpha;
-      const double Y      = parameters.yield_strength / alpha;
+      // Strength vanishes with melt (MaterialCore::strength_retained()).
+      double P_t, c_t;
+      this->solid_pressure(alpha * rho, e_eos, P_t, c_t);
+      const double retained =
+        this->strength_retained(alpha * rho, e_eos, P_t / alpha);
+      const double G      = retained * parameters.shear_modulus / alpha;
+      const double Y      = retained * parameters.yield_strength / alpha;
       const double dgamma = ed::return_to_yield(s.distortion, G, Y);
       double       P_s, c_s;
       this->solid_pressure(alpha * rho, e_eos, P_s, c_s);

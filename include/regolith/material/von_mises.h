@@ -64,13 +64,23 @@ namespace regolith::material
                  PointState       &s,
                  PointResponse    &r) const
     {
-      namespace ed   = elastic_distortion;
-      const double G = parameters.shear_modulus;
-      const double Y = parameters.yield_strength;
+      namespace ed = elastic_distortion;
       s.distortion =
         ed::push_forward(ed::relative_deformation(k.velocity_gradient,
                                                   k.time_step),
                          s.distortion);
+      // Strength vanishes with melt: G and Y times the share retained at
+      // the trial state.
+      double retained = 1.;
+      {
+        const double W_trial =
+          0.5 * parameters.shear_modulus * (dealii::trace(s.distortion) - 3.);
+        double P, c;
+        this->solid_pressure(rho, e - W_trial / rho, P, c);
+        retained = this->strength_retained(rho, e - W_trial / rho, P);
+      }
+      const double G      = retained * parameters.shear_modulus;
+      const double Y      = retained * parameters.yield_strength;
       const double dgamma = ed::return_to_yield(s.distortion, G, Y);
       const double W      = 0.5 * G * (dealii::trace(s.distortion) - 3.);
       const double e_eos  = e - W / rho;

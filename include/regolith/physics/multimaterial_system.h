@@ -1044,9 +1044,15 @@ namespace regolith::physics
               if (!(materials.shear_modulus(m) > 0.))
                 continue;
               const unsigned int h = first_history + m * n_history;
+              // The iso-stress share, at most maximum_distortion_share: a
+              // solid far softer than the cell (regolith at 1e-3 of steel's
+              // G, or nearly molten) would be stretched by many times the
+              // cell's strain rate.
               thermo.distortion_rate[m][q] =
-                carries[m] * G_per_fraction /
-                std::max(thermo.G_k[m][q], Number(1e-300));
+                carries[m] *
+                std::min(G_per_fraction /
+                           std::max(thermo.G_k[m][q], Number(1e-300)),
+                         Number(maximum_distortion_share));
               // G (a_k/a_s) (det H)^(-1/3) where m carries stress, else 0.
               const Number factor = carries[m] * G_per_fraction *
                                     w_q[first_volume_fraction + m] *
@@ -1070,6 +1076,13 @@ namespace regolith::physics
           thermo.deviator[q] = s;
         }
     }
+
+    /// The largest share G/(a_s G_k) of the velocity gradient that distorts
+    /// a solid (stress_deviator()): the iso-stress partition strains a phase
+    /// k times softer than the cell k times faster; beyond 10 the clipped
+    /// phase stores less energy than the stress power, which the energy
+    /// reset turns into heat.
+    static constexpr double maximum_distortion_share = 10.;
 
     /// sqrt(sum Y_k c_k^2) over the materials whose c_k is a number: a
     /// trace material in an inadmissible state (which the limiter keeps out
