@@ -698,9 +698,13 @@ namespace regolith::physics
               for (unsigned int j = 0; j < n_distortion; ++j)
                 B[distortion_row(j)][distortion_column(j)] =
                   w[q][h + j][v] / mass;
+              double H_q[std::max(n_distortion, 1u)];
+              for (unsigned int j = 0; j < n_distortion; ++j)
+                H_q[j] = w[q][h + j][v];
               const double det = dealii::determinant(B);
               const bool   solid =
-                mass > 0. && materials.carries_stress(m, a_k, mass) && det > 0.;
+                mass > 0. && materials.carries_stress(m, a_k, mass) &&
+                distortion_is_positive_definite(H_q, n_distortion);
               // A porous material compacts wherever it is resolved, with or
               // without strength.
               const bool compacts =

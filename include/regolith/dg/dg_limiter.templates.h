@@ -3,6 +3,7 @@
 #pragma once
 
 #include <deal.II/base/polynomial.h>
+#include <deal.II/base/quadrature_lib.h>
 
 #include <deal.II/distributed/tria_base.h>
 
@@ -14,6 +15,19 @@
 
 namespace regolith::dg
 {
+  /// Materials whose distortion the limiter bounds (at least 1, for the
+  /// size of a scratch array).
+  template <typename System>
+  constexpr unsigned int
+  n_bounded_materials()
+  {
+    if constexpr (System::has_strength)
+      return System::n_materials;
+    else
+      return 1;
+  }
+
+
   template <int dim, int k, typename System>
   void
   DGOperator<dim, k, System>::setup_limiter()
@@ -32,6 +46,29 @@ namespace regolith::dg
     thinc_dofs.resize(n * n_components);
     if (k == 0)
       return;
+
+    // max over [0, 1] of sum_q |l_q(x)|, l_q the Lagrange polynomials of
+    // the k + 1 Gauss points, sampled finely (largest at the end points).
+    {
+      const dealii::QGauss<1> gauss(k + 1);
+      double                  largest = 1.;
+      for (unsigned int s = 0; s <= 1000; ++s)
+        {
+          const double x   = s / 1000.;
+          double       sum = 0.;
+          for (unsigned int q = 0; q <= k; ++q)
+            {
+              double l = 1.;
+              for (unsigned int r = 0; r <= k; ++r)
+                if (r != q)
+                  l *= (x - gauss.point(r)[0]) /
+                       (gauss.point(q)[0] - gauss.point(r)[0]);
+              sum += std::abs(l);
+            }
+          largest = std::max(largest, sum);
+        }
+      gauss_extrapolation = std::pow(largest, dim);
+    }
 
     // V_ij = prod_d L_{j_d}(x_i,d): Legendre modes at the nodes (the
     // support points of FE_DGQ, in its lexicographic order). deal.II's
@@ -73,7 +110,7 @@ namespace regolith::dg
   {
     const LimiterSettings &limiter = settings.limiter;
     if (!limiter.positivity && !limiter.density_bounds &&
-        !(limiter.shock_capturing && k > 0))
+        !(limiter.shock_capturing && k > 0) && !(System::has_strength && k > 0))
       return;
     if (limiter.density_bounds)
       compute_density_means(solution);
@@ -103,6 +140,33 @@ namespace regolith::dg
         Number            *dofs = phi.begin_dof_values();
         const unsigned int n_lanes =
           matrix_free.n_active_entries_per_cell_batch(cell);
+
+        // The distortion limiter's bounds: per lane and material with
+        // strength, the largest isochoric trace of H at the Gauss points
+        // (where the relaxation returned B'e to its yield surface).
+        double distortion_bounds[n_simd_lanes][n_bounded_materials<System>()];
+        (void)distortion_bounds;
+        if constexpr (System::has_strength)
+          if (k > 0)
+            for (unsigned int m = 0; m < System::n_materials; ++m)
+              if (system.has_distortion(m))
+                for (unsigned int v = 0; v < n_lanes; ++v)
+                  {
+                    double bound = 3.;
+                    for (unsigned int q = 0; q < n_qm; ++q)
+                      {
+                        const auto w_q = phi.get_value(q);
+                        double     H[System::n_distortion];
+                        for (unsigned int j = 0; j < System::n_distortion; ++j)
+                          H[j] = w_q[System::first_history +
+                                     m * System::n_history + j][v];
+                        const double trace =
+                          physics::isochoric_trace(H, System::n_distortion);
+                        if (std::isfinite(trace))
+                          bound = std::max(bound, trace);
+                      }
+                    distortion_bounds[v][m] = bound;
+                  }
 
         // Per lane: the cell mean, and whether it is admissible at all
         // (an inadmissible mean that the system cannot repair is left to
@@ -219,8 +283,18 @@ namespace regolith::dg
           if (k > 0 && system.interface_steepness() > 0.)
             sharpen_interfaces(phi, w_mean, good_mean, n_lanes, dofs);
 
+        // After every other change of the polynomial.
+        const auto limit_distortions = [&]() {
+          if constexpr (System::has_strength)
+            if (k > 0)
+              for (unsigned int v = 0; v < n_lanes; ++v)
+                if (good_mean[v])
+                  bound_distortions(w_mean[v], distortion_bounds[v], v, dofs);
+        };
+
         if (!limiter.positivity && !limiter.density_bounds)
           {
+            limit_distortions();
             phi.set_dof_values(solution);
             continue;
           }
@@ -323,8 +397,79 @@ namespace regolith::dg
             if (theta < 1.)
               scale(v, theta);
           }
+        limit_distortions();
         phi.set_dof_values(solution);
       }
+  }
+
+
+
+  template <int dim, int k, typename System>
+  void
+  DGOperator<dim, k, System>::bound_distortions(const double      *w_mean,
+                                                const double      *bounds,
+                                                const unsigned int v,
+                                                Number            *dofs) const
+  {
+    // H_mean + t (H - H_mean) with t in [0, 1] over a convex set: positive
+    // definite H with tr H - K (det H)^(1/3) <= 0 (tr is linear, (det
+    // H)^(1/3) concave on such H) is a convex cone, which the mean (a
+    // positive combination of the Gauss-point values, all in it) belongs
+    // to. So the smallest t over the points bounds every point. K allows
+    // what the polynomial's extrapolation from the Gauss points gives a
+    // smooth field: its strain grows by at most gauss_extrapolation, the
+    // stored energy (tr - 3) by its square. It stops a steep partial density
+    // (a small, varying volume fraction) from making H indefinite at a
+    // face, where (det H)^(-1/3) would be unbounded.
+    if constexpr (System::has_strength)
+      {
+        constexpr unsigned int n_d = System::n_distortion;
+        constexpr unsigned int n   = dealii::Utilities::pow(k + 1, dim);
+        constexpr unsigned int n_p = PositivityPoints<dim, k>::n_points;
+        for (unsigned int m = 0; m < System::n_materials; ++m)
+          {
+            if (!system.has_distortion(m))
+              continue;
+            const unsigned int h =
+              System::first_history + m * System::n_history;
+            const double *H_mean     = w_mean + h;
+            const double  mean_trace = physics::isochoric_trace(H_mean, n_d);
+            if (!std::isfinite(mean_trace))
+              continue;
+            const double K = (3. + gauss_extrapolation * gauss_extrapolation *
+                                     (std::max(bounds[m], mean_trace) - 3.)) *
+                             (1. + 1e-12);
+            positivity_points.evaluate(n_d, dofs + h * n, point_values.data());
+            double theta = 1.;
+            for (unsigned int i = 0; i < n_p; ++i)
+              {
+                double H[n_d], x[n_d];
+                for (unsigned int j = 0; j < n_d; ++j)
+                  H[j] = point_values[j * n_p + i][v];
+                const auto inside = [&](const double t) {
+                  for (unsigned int j = 0; j < n_d; ++j)
+                    x[j] = H_mean[j] + t * (H[j] - H_mean[j]);
+                  return physics::isochoric_trace(x, n_d) <= K;
+                };
+                if (inside(theta))
+                  continue;
+                double lo = 0., hi = theta;
+                for (unsigned int it = 0; it < 60; ++it)
+                  {
+                    const double mid        = 0.5 * (lo + hi);
+                    (inside(mid) ? lo : hi) = mid;
+                  }
+                theta = lo;
+              }
+            if (theta < 1.)
+              for (unsigned int j = 0; j < n_d; ++j)
+                for (unsigned int i = 0; i < n; ++i)
+                  dofs[(h + j) * n + i][v] =
+                    H_mean[j] + theta * (dofs[(h + j) * n + i][v] - H_mean[j]);
+          }
+      }
+    else
+      (void)w_mean, (void)bounds, (void)v, (void)dofs;
   }
 
 

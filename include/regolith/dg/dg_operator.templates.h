@@ -383,6 +383,27 @@ namespace regolith::dg
     void
     setup_limiter();
 
+    /// Largest factor by which the interpolant through the k + 1 Gauss
+    /// points (where the relaxation acts) can amplify a deviation at the
+    /// other points of the cell (the Lebesgue constant of those points on
+    /// [0, 1], to the power dim): the distortion limiter's allowance.
+    double gauss_extrapolation = 1.;
+
+    /**
+     * Distortion limiter (systems with strength): for every material with
+     * strength in lane @p v, the largest t <= 1 such that its H = a_k rho_k
+     * B'e, scaled towards the cell mean as H_mean + t (H - H_mean), is
+     * positive definite with an isochoric trace of at most 3 +
+     * gauss_extrapolation^2 (@p bounds[m] - 3) at every point of
+     * PositivityPoints (@p bounds[m]: the largest at the Gauss points); only
+     * these components change. See the definition.
+     */
+    void
+    bound_distortions(const double      *w_mean,
+                      const double      *bounds,
+                      const unsigned int v,
+                      Number            *dofs) const;
+
     // Interface sharpening (systems with has_interface_sharpening): the
     // THINC profile at the Gauss points and scratch.
     ThincProfile<dim>           thinc{k + 1};

@@ -467,6 +467,40 @@ namespace regolith::physics
 
 
   /**
+   * Whether the symmetric distortion H (the layout of
+   * distortion_determinant()) is positive definite (Sylvester's criterion
+   * on its leading minors): only then is H / (det H)^(1/3) an isochoric
+   * B'e. The DG polynomial of a_k rho_k B'e is positive definite where the
+   * relaxation left it (its Gauss points), but need not be between them
+   * where the mass varies steeply; such a point carries no stress.
+   */
+  template <typename T>
+  inline bool
+  distortion_is_positive_definite(const T *H, const unsigned int n)
+  {
+    if (n == 3)
+      return H[0] > 0. && H[1] > 0. && H[2] > 0.;
+    if (!(H[0] > 0. && H[0] * H[1] - H[3] * H[3] > 0.))
+      return false;
+    return n == 4 ? H[2] > 0. : distortion_determinant(H, n) > 0.;
+  }
+
+  /**
+   * tr H / (det H)^(1/3): the trace of the isochoric B'e of H, at least 3
+   * (3 for H proportional to I), and 2 W / G + 3 with W the stored energy
+   * per volume; +infinity where H is not positive definite. The distortion
+   * limiter bounds it (dg_limiter.templates.h).
+   */
+  inline double
+  isochoric_trace(const double *H, const unsigned int n)
+  {
+    if (!distortion_is_positive_definite(H, n))
+      return std::numeric_limits<double>::infinity();
+    return (H[0] + H[1] + H[2]) / std::cbrt(distortion_determinant(H, n));
+  }
+
+
+  /**
    * Where the quantities of material m sit in the state of the
    * multi-material system with n materials in dimension dim
    * (MultiMaterialSystem): after (rho, rho u, rho E) come the n partial
@@ -602,10 +636,11 @@ namespace regolith::physics
         if (materials.carries_stress(m, w[layout.volume_fraction(m)], mass))
           {
             const unsigned int n = n_distortion_components(layout.dim);
-            const double       det =
-              distortion_determinant(w + layout.distortion(m, 0), n);
-            if (!(det > 0.))
+            if (!distortion_is_positive_definite(w + layout.distortion(m, 0),
+                                                 n))
               continue;
+            const double det =
+              distortion_determinant(w + layout.distortion(m, 0), n);
             W += w[layout.volume_fraction(m)] * 0.5 * G *
                  ((w[layout.distortion(m, 0)] + w[layout.distortion(m, 1)] +
                    w[layout.distortion(m, 2)]) /
@@ -667,9 +702,9 @@ namespace regolith::physics
         !materials.carries_stress(m, w[layout.volume_fraction(m)], mass))
       return 0.;
     const unsigned int n = n_distortion_components(layout.dim);
-    const double det = distortion_determinant(w + layout.distortion(m, 0), n);
-    if (!(det > 0.))
+    if (!distortion_is_positive_definite(w + layout.distortion(m, 0), n))
       return 0.;
+    const double det = distortion_determinant(w + layout.distortion(m, 0), n);
     for (unsigned int j = 0; j < n; ++j)
       s[distortion_row(j)][distortion_column(j)] =
         s[distortion_column(j)][distortion_row(j)] =

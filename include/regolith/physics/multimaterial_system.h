@@ -400,8 +400,17 @@ namespace regolith::physics
                       Number());
     }
 
+    /// Whether material m has strength, i.e. a distortion B'e that the
+    /// stress reads (the distortion limiter bounds it).
+    bool
+    has_distortion(const unsigned int m) const
+    {
+      return strength_ && materials.shear_modulus(m) > 0.;
+    }
+
     /// (det H)^(-1/3) of material m's H = a_k rho_k B'e at @p w: H times it
-    /// is the isochoric B'e (physics::distortion_determinant()).
+    /// is the isochoric B'e (physics::distortion_determinant()); 0 where H
+    /// is not positive definite (no stress, no stored energy there).
     Number
     isochoric_scale(const StateTensor &w, const unsigned int m) const
     {
@@ -423,8 +432,17 @@ namespace regolith::physics
       y /= mass;
       const Number residual = std::abs(det * y * y * y - Number(1.));
       for (unsigned int v = 0; v < n_simd_lanes; ++v)
-        if (!(residual[v] < 1e-14))
-          y[v] = std::pow(det[v], -1. / 3.);
+        {
+          double H_v[n_distortion];
+          for (unsigned int j = 0; j < n_distortion; ++j)
+            H_v[j] = H[j][v];
+          // No stress where H is not positive definite (between the points
+          // the relaxation and the distortion limiter keep it so).
+          if (!distortion_is_positive_definite(H_v, n_distortion))
+            y[v] = 0.;
+          else if (!(residual[v] < 1e-14))
+            y[v] = std::pow(det[v], -1. / 3.);
+        }
       return y;
     }
 
@@ -439,15 +457,20 @@ namespace regolith::physics
           if (materials.shear_modulus(m) > 0.)
             {
               // Where m carries stress (physics::stored_elastic_energy()).
-              const unsigned int h = first_history + m * n_history;
+              const unsigned int h     = first_history + m * n_history;
+              const Number       scale = isochoric_scale(w, m);
               W += dealii::compare_and_apply_mask<
-                dealii::SIMDComparison::greater_than_or_equal>(
-                stress_margin(m, w),
+                dealii::SIMDComparison::greater_than>(
+                dealii::compare_and_apply_mask<
+                  dealii::SIMDComparison::greater_than_or_equal>(
+                  stress_margin(m, w),
+                  Number(),
+                  scale,
+                  Number()),
                 Number(),
                 w[first_volume_fraction + m] * Number(0.5) *
                   shear_modulus_at(w, m) *
-                  ((w[h] + w[h + 1] + w[h + 2]) * isochoric_scale(w, m) -
-                   Number(3.)),
+                  ((w[h] + w[h + 1] + w[h + 2]) * scale - Number(3.)),
                 Number());
             }
       return W;
