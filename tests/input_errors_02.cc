@@ -406,11 +406,13 @@ end
             "Yield strength",
             1,
             solid_1d);
-    bad_set("epsilon-alpha in the DG solver",
-            model + "/Model=epsilon-alpha",
-            model + "/Model",
-            1,
-            solid_1d);
+    add("epsilon-alpha with porosity 1",
+        solid_1d,
+        {set,
+         model + "/Model=epsilon-alpha",
+         set,
+         model + "/Epsilon-alpha/Initial porosity=1"},
+        "Epsilon-alpha/Initial porosity");
     add("P-alpha with porosity 1",
         solid_1d,
         {set,

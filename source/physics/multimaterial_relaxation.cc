@@ -738,7 +738,13 @@ namespace regolith::physics
                                  0.;
               e[count] = w[q][first_partial_energy + m][v] / mass +
                          W[count] / rho[count];
-              state.density         = rho[count];
+              state.density = rho[count];
+              // ln(V/V0) of the material from its reference state (the
+              // porous reference density, at rest): a function of the
+              // density alone, so no history (epsilon-alpha's crush curve;
+              // the other models do not read it).
+              state.volumetric_strain =
+                std::log(materials.reference_density(m) / rho[count]);
               state.internal_energy = e[count];
               state.dissipation     = 0.;
               carrying[count]       = solid;

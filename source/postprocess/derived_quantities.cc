@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: LGPL-2.1-or-later
 // SPDX-FileCopyrightText: 2026 the regolith authors
+#include <regolith/material/material.h>
 #include <regolith/physics/conserved_state.h>
 #include <regolith/postprocess/derived_quantities.h>
 
@@ -118,12 +119,12 @@ namespace regolith::postprocess
             out[first + 2]           = p_m;
             out[first + 3]           = T_m;
             // With strength: von Mises stress, plastic strain, porosity,
-            // breakage.
+            // breakage, melt fraction.
             if (layout.strength)
               {
                 double             deviator[3][3];
                 const double       mass = w[layout.partial_density(m)];
-                const unsigned int at   = dim + 6 + 4 * n_materials + 4 * m;
+                const unsigned int at   = dim + 6 + 4 * n_materials + 5 * m;
                 out[at]                 = physics::material_deviator(*materials,
                                                      layout,
                                                      m,
@@ -136,6 +137,24 @@ namespace regolith::postprocess
                 out[at + 3] = mass > 0. && materials->is_porous(m) ?
                                 w[layout.breakage(m)] / mass :
                                 0.;
+                // A material with a constitutive model: its thermal model's
+                // temperature (Cv(T) = a + bT + c/T^2) and melt fraction at
+                // the thermodynamic energy (the stored energy apart).
+                out[at + 4] = 0.;
+                if (s.density > 0. && m < materials->solids.size() &&
+                    materials->solids[m])
+                  {
+                    material::PointState state;
+                    state.density         = s.density;
+                    state.internal_energy = s.internal_energy;
+                    state.porosity        = out[at + 2];
+                    state.breakage        = out[at + 3];
+                    const auto response =
+                      materials->solids[m]->constitutive_model().response(
+                        state);
+                    out[first + 3] = response.temperature;
+                    out[at + 4]    = response.melt_fraction;
+                  }
               }
           }
         out[dim + 1] = a > 0. ? p / a : 0.;
@@ -170,7 +189,8 @@ namespace regolith::postprocess
         for (const std::string quantity : {"equivalent_stress_",
                                            "plastic_strain_",
                                            "porosity_",
-                                           "breakage_"})
+                                           "breakage_",
+                                           "melt_fraction_"})
           names.push_back(quantity + material);
     return names;
   }
@@ -186,7 +206,7 @@ namespace regolith::postprocess
       kinds.push_back(component_is_part_of_vector);
     const unsigned int n_scalars =
       5 +
-      (materials ? (materials->has_strength() ? 8 : 4) * materials->size() : 0);
+      (materials ? (materials->has_strength() ? 9 : 4) * materials->size() : 0);
     for (unsigned int i = 0; i < n_scalars; ++i)
       kinds.push_back(component_is_scalar);
     return kinds;

@@ -310,14 +310,7 @@ namespace regolith::problem
         materials.initial_breakages.push_back(0.);
         if (model != "hydrodynamic")
           {
-            check_input(model == "von Mises" || model == "P-alpha" ||
-                          model == "breakage",
-                        path + "/Constitutive model/Model",
-                        "hydrodynamic, von Mises, P-alpha or breakage in the "
-                        "DG solver ('" +
-                          model +
-                          "' runs in the material-point driver; epsilon-alpha "
-                          "in the DG solver is not built yet)");
+
             check_input(materials.eos.back()->is_condensed(),
                         path + "/Constitutive model/Model",
                         "hydrodynamic for a gas: " + model +
@@ -328,10 +321,12 @@ namespace regolith::problem
               material::create(prm, path);
             const auto &c     = solid->constitutive_model();
             const auto  state = c.initial_state(293., false);
-            // Both porous models have P = P_s(alpha rho, e)/alpha
+            // The porous models have P = P_s(alpha rho, e)/alpha
             // (MaterialList::pressure()); the initial G, phi0 and B0 are the
             // model's initial state's.
-            materials.porous.back() = model == "P-alpha" || model == "breakage";
+            materials.porous.back() = model == "P-alpha" ||
+                                      model == "epsilon-alpha" ||
+                                      model == "breakage";
             materials.initial_porosities.back() = state.porosity;
             materials.initial_breakages.back()  = state.breakage;
             materials.shear_moduli.back() = c.response(state).shear_modulus;

@@ -18,7 +18,9 @@ namespace regolith::postprocess
    * patch. With several materials: the mixture's density, velocity,
    * pressure, internal energy, frozen sound speed and Mach number (its
    * temperature is NaN), then per material its volume fraction, density,
-   * pressure and temperature.
+   * pressure and temperature (its thermal model's for a material with a
+   * constitutive model); with strength then per material the von Mises
+   * stress, plastic strain, porosity, breakage and melt fraction.
    */
   template <int dim>
   class DerivedQuantities : public dealii::DataPostprocessor<dim>
