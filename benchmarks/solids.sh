@@ -34,12 +34,12 @@ best() { # <prm> -> fastest throughput and its RSS per DoF
   done
   echo "$best $rss"
 }
-read -r euler euler_rss < <(best benchmarks/euler_density_wave_p2_limited.prm)
-read -r multi multi_rss < <(best benchmarks/solid_impact_p2.prm)
+read -r euler euler_rss < <(best benchmarks/euler_density_wave_p1_limited.prm)
+read -r multi multi_rss < <(best benchmarks/solid_impact_p1.prm)
 /usr/bin/python3 - "$euler" "$multi" "$euler_rss" "$multi_rss" "$ranks" <<'PY'
 import sys
 e, m, er, mr, ranks = map(float, sys.argv[1:])
-print(f"{int(ranks)} ranks, 2D, degree 2, 64 x 64 cells, SSP RK3, LLF, limiters on, 20 steps")
+print(f"{int(ranks)} ranks, 2D, degree 1, 128 x 128 cells, SSP RK3, LLF, limiters on, 20 steps")
 print(f"Euler (4 components):                 {e:.3e} DoF*stages/s, peak RSS of the mpirun {er:.0f} B/DoF")
 print(f"steel | breakage regolith | gas (41): {m:.3e} DoF*stages/s, peak RSS of the mpirun {mr:.0f} B/DoF")
 print(f"cost per DoF*stage, solids / Euler: {e / m:.2f}")

@@ -49,12 +49,16 @@ namespace regolith::drivers
   {
     if (!root || quiet)
       return;
+    // The first report is of the run's (or resumed run's) first step.
+    if (segment_start < 0.)
+      segment_start = time - dt;
     const bool last = time >= end_time * (1. - 1e-12);
     if (wall_time - last_progress < 2. && step > 1 && !last)
       return;
     last_progress        = wall_time;
     const double percent = 100. * time / end_time;
-    const double eta = time > 0. ? wall_time * (end_time - time) / time : 0.;
+    const double run     = time - segment_start;
+    const double eta     = run > 0. ? wall_time * (end_time - time) / run : 0.;
     std::printf("step %7u  t = %.6e (%5.1f%%)  dt = %.3e  wall %7.1f s  ETA "
                 "%7.1f s  %.3e DoF*stages/s",
                 step,

@@ -52,5 +52,8 @@ namespace regolith::drivers
   private:
     bool   root, quiet;
     double last_progress = -1e30;
+    /// Simulated time at the start of this run (a resumed run starts late):
+    /// the ETA extrapolates the wall time since then.
+    double segment_start = -1.;
   };
 } // namespace regolith::drivers
