@@ -530,6 +530,7 @@ namespace regolith::drivers
         s.field_outputs = fields->save_state();
       if (statistics)
         s.statistics_size = statistics->size();
+      s.removed_energy = result.removed_energy;
       return s;
     };
     if (checkpoints.resuming())
@@ -540,6 +541,7 @@ namespace regolith::drivers
         n_outputs                  = s.n_outputs;
         initial_integrals          = s.initial_integrals;
         statistics_lines           = s.report_lines;
+        result.removed_energy      = s.removed_energy;
         if (fields)
           fields->restore_state(s.field_outputs);
         // The end time or output interval may have changed since.
@@ -632,7 +634,8 @@ namespace regolith::drivers
                             time,
                             step_dt_taken,
                             op->compute_integrals(solution),
-                            tria->n_global_active_cells());
+                            tria->n_global_active_cells(),
+                            result.removed_energy);
         if (output_now)
           {
             write_outputs(solution, time, op->compute_integrals(solution));

@@ -317,7 +317,8 @@ namespace regolith::io
         << "next_output " << hex(state.next_output) << '\n'
         << "step " << state.step << '\n'
         << "n_outputs " << state.n_outputs << '\n'
-        << "statistics_size " << state.statistics_size << '\n';
+        << "statistics_size " << state.statistics_size << '\n'
+        << "removed_energy " << hex(state.removed_energy) << '\n';
     const auto &s = state.initial_integrals;
     out << "initial_integrals " << hex(s.mass) << ' ' << hex(s.momentum[0])
         << ' ' << hex(s.momentum[1]) << ' ' << hex(s.momentum[2]) << ' '
@@ -399,6 +400,9 @@ namespace regolith::io
     state.step            = std::stoul(get("step"));
     state.n_outputs       = std::stoul(get("n_outputs"));
     state.statistics_size = std::stoull(get("statistics_size"));
+    // (Absent from checkpoints written before 2026-12-21.)
+    state.removed_energy =
+      value.count("removed_energy") ? from_hex(value["removed_energy"]) : 0.;
     {
       std::istringstream       in(get("initial_integrals"));
       std::vector<std::string> v(9);

@@ -45,6 +45,8 @@ namespace regolith::postprocess
             << ",compacted_volume_" << name << ",damaged_volume_" << name;
     // The energy balance: energy = kinetic + internal + stored elastic.
     out << ",kinetic_energy,internal_energy,stored_elastic_energy";
+    if (n_materials > 0)
+      out << ",removed_energy";
     out << '\n';
     out.precision(12);
   }
@@ -56,7 +58,8 @@ namespace regolith::postprocess
                              const double                      time,
                              const double                      dt,
                              const dg::SolutionIntegrals<dim> &s,
-                             const unsigned long long          n_cells)
+                             const unsigned long long          n_cells,
+                             const double                      removed_energy)
   {
     if (!out.is_open())
       return;
@@ -90,6 +93,8 @@ namespace regolith::postprocess
     out << ',' << s.kinetic_energy << ','
         << s.energy - s.kinetic_energy - s.stored_energy << ','
         << s.stored_energy;
+    if (n_materials > 0)
+      out << ',' << removed_energy;
     out << std::endl;
   }
 

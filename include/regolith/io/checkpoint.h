@@ -65,6 +65,8 @@ namespace regolith::io
     std::vector<std::string>   report_lines;
     std::vector<std::string>   field_outputs;
     std::uintmax_t             statistics_size = 0;
+    /// Energy taken at the energy ceilings so far (J, per metre in 2D).
+    double removed_energy = 0.;
   };
 
 

@@ -33,12 +33,16 @@ namespace regolith::postprocess
                    const std::vector<std::string> &materials   = {},
                    bool                            strength    = false);
 
+    /// One row; @p removed_energy: the energy taken at the energy ceilings
+    /// so far (multi-material runs: column removed_energy, so that energy +
+    /// removed_energy stays at the initial energy until waves leave).
     void
     write(unsigned int                      step,
           double                            time,
           double                            dt,
           const dg::SolutionIntegrals<dim> &s,
-          unsigned long long                n_cells);
+          unsigned long long                n_cells,
+          double                            removed_energy = 0.);
 
     /// Bytes written so far (rank 0; 0 elsewhere): where a resumed run
     /// continues the file.
