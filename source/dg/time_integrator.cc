@@ -90,17 +90,21 @@ namespace regolith::dg
         // w  = 1/3 w + 2/3 (w2 + dt L(w2)).
         // Each stage is a convex combination of forward-Euler steps, so
         // the limiter after each keeps the update admissible.
+        // The rates' shares of the new state: dt/6, dt/6, 2 dt/3.
         op.apply(time, solution, stage_rate);
+        op.weight_boundary_fluxes(dt / 6.);
         stage_state = solution;
         stage_state.add(dt, stage_rate);
         limit(stage_state, 1. / 6.);
 
         op.apply(time + dt, stage_state, stage_rate);
+        op.weight_boundary_fluxes(dt / 6.);
         stage_state.add(dt, stage_rate);
         stage_state.sadd(0.25, 0.75, solution);
         limit(stage_state, 2. / 3.);
 
         op.apply(time + 0.5 * dt, stage_state, stage_rate);
+        op.weight_boundary_fluxes(2. * dt / 3.);
         stage_state.add(dt, stage_rate);
         solution.sadd(1. / 3., 2. / 3., stage_state);
         limit(solution, 1.);
@@ -127,6 +131,7 @@ namespace regolith::dg
                                         input,
                                         next,
                                         solution);
+            op.weight_boundary_fluxes(b[i] * dt);
             if (!last)
               limit(next, 0.);
           }
@@ -146,6 +151,7 @@ namespace regolith::dg
                                    stage_rate,
                                    solution,
                                    stage_state);
+        op.weight_boundary_fluxes(b[i] * dt);
         if (!last)
           limit(stage_state, 0.);
       }

@@ -346,6 +346,7 @@ namespace regolith::drivers
     result.n_cells     = tria->n_global_active_cells();
     result.n_dofs      = dof_handler.n_dofs();
     result.n_rk_stages = integrator.n_stages();
+    result.boundary_fluxes.assign(op->n_solution_components(), 0.);
 
     log.banner(dim,
                degree,
@@ -470,7 +471,8 @@ namespace regolith::drivers
           checkpoints.resuming() ? checkpoints.resumed_state().statistics_size :
                                    0,
           regions.material_list().names,
-          regions.material_list().has_strength());
+          regions.material_list().has_strength(),
+          true);
       }
 
     std::vector<std::string> statistics_lines;
@@ -508,7 +510,9 @@ namespace regolith::drivers
                             0.,
                             0.,
                             initial_integrals,
-                            tria->n_global_active_cells());
+                            tria->n_global_active_cells(),
+                            0.,
+                            result.boundary_fluxes);
       }
 
     // Time loop.
@@ -530,7 +534,8 @@ namespace regolith::drivers
         s.field_outputs = fields->save_state();
       if (statistics)
         s.statistics_size = statistics->size();
-      s.removed_energy = result.removed_energy;
+      s.removed_energy  = result.removed_energy;
+      s.boundary_fluxes = result.boundary_fluxes;
       return s;
     };
     if (checkpoints.resuming())
@@ -542,6 +547,12 @@ namespace regolith::drivers
         initial_integrals          = s.initial_integrals;
         statistics_lines           = s.report_lines;
         result.removed_energy      = s.removed_energy;
+        if (s.boundary_fluxes.size() == result.boundary_fluxes.size())
+          result.boundary_fluxes = s.boundary_fluxes;
+        else
+          log.message("The checkpoint has no boundary fluxes (written "
+                      "before 2026-12-21): boundary_flux_* in "
+                      "statistics.csv counts from this step on.");
         if (fields)
           fields->restore_state(s.field_outputs);
         // The end time or output interval may have changed since.
@@ -602,6 +613,7 @@ namespace regolith::drivers
             stepping_timer.start();
             const double removed =
               integrator.perform_time_step(*op, time, taken_dt, solution);
+            const std::vector<double> fluxes = op->take_boundary_fluxes();
             stepping_timer.stop();
             dof_steps += dof_handler.n_dofs();
             dt =
@@ -609,6 +621,8 @@ namespace regolith::drivers
             if (all_admissible())
               {
                 result.removed_energy += removed;
+                for (unsigned int c = 0; c < fluxes.size(); ++c)
+                  result.boundary_fluxes[c] += fluxes[c];
                 break;
               }
             if (retry == run_settings.max_step_retries)
@@ -635,7 +649,8 @@ namespace regolith::drivers
                             step_dt_taken,
                             op->compute_integrals(solution),
                             tria->n_global_active_cells(),
-                            result.removed_energy);
+                            result.removed_energy,
+                            result.boundary_fluxes);
         if (output_now)
           {
             write_outputs(solution, time, op->compute_integrals(solution));
@@ -731,6 +746,19 @@ namespace regolith::drivers
       relative_change(initial_integrals.energy, final_integrals.energy);
     result.momentum_change =
       momentum_change(initial_integrals, final_integrals);
+    {
+      // What stayed plus what left: the discrete balances.
+      const auto                &out  = result.boundary_fluxes;
+      dg::SolutionIntegrals<dim> kept = final_integrals;
+      kept.mass += out[0];
+      for (unsigned int d = 0; d < dim; ++d)
+        kept.momentum[d] += out[1 + d];
+      kept.energy += out[dim + 1] + result.removed_energy;
+      result.mass_balance = relative_change(initial_integrals.mass, kept.mass);
+      result.momentum_balance = momentum_change(initial_integrals, kept);
+      result.energy_balance =
+        relative_change(initial_integrals.energy, kept.energy);
+    }
     result.min_density  = final_integrals.min_density;
     result.max_density  = final_integrals.max_density;
     result.min_pressure = final_integrals.min_pressure;

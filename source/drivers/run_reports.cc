@@ -141,12 +141,22 @@ namespace regolith::drivers
     auto yes = [](const double change) {
       return change <= 1e-12 ? "yes" : "no";
     };
-    return {"relative mass change " + format("%.1e", r.mass_change) +
-              ", below 1e-12: " + yes(r.mass_change),
-            "relative momentum change " + format("%.1e", r.momentum_change) +
-              ", below 1e-12: " + yes(r.momentum_change),
-            "relative energy change " + format("%.1e", r.energy_change) +
-              ", below 1e-12: " + yes(r.energy_change)};
+    // The change alone is no check where walls push or waves leave: the
+    // balance (the change minus what the boundary fluxes moved, and for
+    // the energy minus what the energy ceilings removed) is.
+    const auto line =
+      [&](const char *name, const double change, const double balance) {
+        // (The FV driver keeps no boundary fluxes: its runs are periodic.)
+        if (r.boundary_fluxes.empty())
+          return "relative " + std::string(name) + " change " +
+                 format("%.1e", change) + ", below 1e-12: " + yes(change);
+        return std::string(name) + ": relative change " +
+               format("%.1e", change) + ", balance with the boundary fluxes " +
+               format("%.1e", balance) + ", below 1e-12: " + yes(balance);
+      };
+    return {line("mass", r.mass_change, r.mass_balance),
+            line("momentum", r.momentum_change, r.momentum_balance),
+            line("energy", r.energy_change, r.energy_balance)};
   }
 
 
@@ -183,7 +193,10 @@ namespace regolith::drivers
         << "  \"throughput\": " << r.throughput << ",\n"
         << "  \"mass_change\": " << r.mass_change << ",\n"
         << "  \"momentum_change\": " << r.momentum_change << ",\n"
-        << "  \"energy_change\": " << r.energy_change;
+        << "  \"energy_change\": " << r.energy_change << ",\n"
+        << "  \"mass_balance\": " << r.mass_balance << ",\n"
+        << "  \"momentum_balance\": " << r.momentum_balance << ",\n"
+        << "  \"energy_balance\": " << r.energy_balance;
     if (r.errors)
       {
         out << ",\n  \"errors\": {";

@@ -318,7 +318,11 @@ namespace regolith::io
         << "step " << state.step << '\n'
         << "n_outputs " << state.n_outputs << '\n'
         << "statistics_size " << state.statistics_size << '\n'
-        << "removed_energy " << hex(state.removed_energy) << '\n';
+        << "removed_energy " << hex(state.removed_energy) << '\n'
+        << "boundary_fluxes";
+    for (const double f : state.boundary_fluxes)
+      out << ' ' << hex(f);
+    out << '\n';
     const auto &s = state.initial_integrals;
     out << "initial_integrals " << hex(s.mass) << ' ' << hex(s.momentum[0])
         << ' ' << hex(s.momentum[1]) << ' ' << hex(s.momentum[2]) << ' '
@@ -403,6 +407,13 @@ namespace regolith::io
     // (Absent from checkpoints written before 2026-12-21.)
     state.removed_energy =
       value.count("removed_energy") ? from_hex(value["removed_energy"]) : 0.;
+    state.boundary_fluxes.clear();
+    if (value.count("boundary_fluxes"))
+      {
+        std::istringstream in(value["boundary_fluxes"]);
+        for (std::string x; in >> x;)
+          state.boundary_fluxes.push_back(from_hex(x));
+      }
     {
       std::istringstream       in(get("initial_integrals"));
       std::vector<std::string> v(9);

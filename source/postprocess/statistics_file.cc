@@ -11,9 +11,11 @@ namespace regolith::postprocess
                                       MPI_Comm             comm,
                                       const std::uintmax_t resume_size,
                                       const std::vector<std::string> &materials,
-                                      const bool                      strength)
+                                      const bool                      strength,
+                                      const bool boundary_fluxes)
     : n_materials(materials.size())
     , strength(strength)
+    , fluxes(boundary_fluxes)
     , file_name(file_name)
   {
     if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
@@ -47,6 +49,16 @@ namespace regolith::postprocess
     out << ",kinetic_energy,internal_energy,stored_elastic_energy";
     if (n_materials > 0)
       out << ",removed_energy";
+    // What has left through the boundary (outward flux integrated in time;
+    // for the momentum at walls: the impulse of the wall forces).
+    if (fluxes)
+      {
+        out << ",boundary_flux_mass,boundary_flux_momentum_x,"
+               "boundary_flux_momentum_y,boundary_flux_momentum_z,"
+               "boundary_flux_energy";
+        for (const auto &name : materials)
+          out << ",boundary_flux_mass_" << name;
+      }
     out << '\n';
     out.precision(12);
   }
@@ -59,7 +71,8 @@ namespace regolith::postprocess
                              const double                      dt,
                              const dg::SolutionIntegrals<dim> &s,
                              const unsigned long long          n_cells,
-                             const double                      removed_energy)
+                             const double                      removed_energy,
+                             const std::vector<double>        &boundary_fluxes)
   {
     if (!out.is_open())
       return;
@@ -95,6 +108,18 @@ namespace regolith::postprocess
         << s.stored_energy;
     if (n_materials > 0)
       out << ',' << removed_energy;
+    if (fluxes)
+      {
+        const auto flux = [&](const unsigned int c) {
+          return c < boundary_fluxes.size() ? boundary_fluxes[c] : 0.;
+        };
+        out << ',' << flux(0);
+        for (unsigned int d = 0; d < 3; ++d)
+          out << ',' << (d < dim ? flux(1 + d) : 0.);
+        out << ',' << flux(dim + 1);
+        for (unsigned int m = 0; m < n_materials; ++m)
+          out << ',' << flux(dim + 2 + m);
+      }
     out << std::endl;
   }
 

@@ -25,6 +25,7 @@ namespace regolith::dg
     Assert(cell_centric, dealii::ExcInternalError());
     Assert(&input != &next && &input != &solution, dealii::ExcInternalError());
     evaluation_time = time;
+    std::fill(rate_boundary_flux.begin(), rate_boundary_flux.end(), 0.);
     matrix_free.template loop_cell_centric<VectorType, VectorType>(
       [&](const MatrixFreeType &,
           VectorType       &dst,
@@ -96,6 +97,8 @@ namespace regolith::dg
               boundary_face_fluxes(phi_m,
                                    id,
                                    far_field_of_cell_face[cell * 2 * dim + f],
+                                   matrix_free.n_active_entries_per_cell_batch(
+                                     cell),
                                    submit_m);
             phi_m.integrate(dealii::EvaluationFlags::values);
             const Number *face_rate = phi_m.begin_dof_values();

@@ -216,6 +216,22 @@ namespace regolith::dg
     virtual double
     take_removed_energy() const = 0;
 
+    /**
+     * Adds @p weight times the boundary integral of the numerical flux out
+     * of the domain, per component, of the last rate evaluation (apply(),
+     * apply_low_storage_stage(), apply_cell_centric_stage()) to this
+     * step's total. The time integrator calls it with each stage's share
+     * of the step (b_i dt), so that the total is exactly what the step
+     * moved through the boundary: cell means change only through faces.
+     */
+    virtual void
+    weight_boundary_fluxes(double weight) const = 0;
+
+    /// The weighted boundary fluxes since the last call, one per solution
+    /// component, summed over the ranks; then reset to zero.
+    virtual std::vector<double>
+    take_boundary_fluxes() const = 0;
+
     virtual const MatrixFreeType &
     get_matrix_free() const = 0;
 

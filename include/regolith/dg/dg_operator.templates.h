@@ -199,6 +199,12 @@ namespace regolith::dg
     double
     take_removed_energy() const override;
 
+    void
+    weight_boundary_fluxes(double weight) const override;
+
+    std::vector<double>
+    take_boundary_fluxes() const override;
+
     const MatrixFreeType &
     get_matrix_free() const override
     {
@@ -287,12 +293,14 @@ namespace regolith::dg
     /// The flux out of the domain at the points of a boundary face (values
     /// of the interior side in @p phi) with boundary id @p id:
     /// submit(q, flux) per point. @p far_field is the face's first entry in
-    /// the far-field tables (outflow boundaries only).
+    /// the far-field tables (outflow boundaries only). The flux integral of
+    /// the first @p n_lanes lanes is added to rate_boundary_flux.
     template <typename Submit>
     void
     boundary_face_fluxes(const FaceEvaluation            &phi,
                          const dealii::types::boundary_id id,
                          const unsigned int               far_field,
+                         const unsigned int               n_lanes,
                          const Submit                    &submit) const;
 
     /**
@@ -379,6 +387,9 @@ namespace regolith::dg
     mutable unsigned long repaired_means = 0;
     /// Total energy relax() removed on this rank (energy ceilings).
     mutable double removed_energy = 0.;
+    /// Boundary integral of the outward flux per component on this rank:
+    /// of the last rate evaluation, and weighted over the step so far.
+    mutable std::vector<double> rate_boundary_flux, step_boundary_flux;
 
     void
     setup_limiter();
@@ -515,6 +526,8 @@ namespace regolith::dg
     point_u.resize(n_p);
     system.reserve(std::max(n_q_max, n_p));
     boundary_value.reinit(n_components);
+    rate_boundary_flux.assign(n_components, 0.);
+    step_boundary_flux.assign(n_components, 0.);
     setup_far_field();
     setup_limiter();
     setup_density_bounds();
@@ -613,6 +626,7 @@ namespace regolith::dg
                                            VectorType       &dst) const
   {
     evaluation_time = time;
+    std::fill(rate_boundary_flux.begin(), rate_boundary_flux.end(), 0.);
     // The cell integrals overwrite dst (local_apply_cell()); the faces
     // add into the owned part and into zeroed ghosts.
     dst.zero_out_ghost_values();
@@ -878,6 +892,7 @@ namespace regolith::dg
     const FaceEvaluation            &phi,
     const dealii::types::boundary_id id,
     const unsigned int               far_field,
+    const unsigned int               n_lanes,
     const Submit                    &submit) const
   {
     const auto         type = settings.boundaries.type(id);
@@ -905,12 +920,22 @@ namespace regolith::dg
       p_p.data(),
       c_p.data());
     system.raise_to_wave_speed_bound(n_q, thermo_p, p_p.data(), c_p.data());
+    StateTensor outflow;
     for (unsigned int q = 0; q < n_q; ++q)
-      submit_face_flux(submit,
-                       q,
-                       phi.get_value(q),
-                       values_p[q],
-                       phi.get_normal_vector(q));
+      submit_face_flux(
+        [&](const unsigned int point,
+            const StateTensor &f,
+            const StateTensor &g) {
+          outflow += f * phi.JxW(point);
+          submit(point, f, g);
+        },
+        q,
+        phi.get_value(q),
+        values_p[q],
+        phi.get_normal_vector(q));
+    for (unsigned int c = 0; c < n_components; ++c)
+      for (unsigned int v = 0; v < n_lanes; ++v)
+        rate_boundary_flux[c] += outflow[c][v];
   }
 
 
@@ -1041,6 +1066,7 @@ namespace regolith::dg
           phi,
           matrix_free.get_boundary_id(face),
           far_field_of_face[face - matrix_free.n_inner_face_batches()],
+          matrix_free.n_active_entries_per_face_batch(face),
           [&](const unsigned int q, const StateTensor &f, const StateTensor &) {
             phi.submit_value(-f, q);
           });
@@ -1296,6 +1322,31 @@ namespace regolith::dg
       }
     else
       (void)solution;
+  }
+
+
+
+  template <int dim, int k, typename System>
+  void
+  DGOperator<dim, k, System>::weight_boundary_fluxes(const double weight) const
+  {
+    for (unsigned int c = 0; c < n_components; ++c)
+      step_boundary_flux[c] += weight * rate_boundary_flux[c];
+  }
+
+
+
+  template <int dim, int k, typename System>
+  std::vector<double>
+  DGOperator<dim, k, System>::take_boundary_fluxes() const
+  {
+    std::vector<double> total(n_components);
+    dealii::Utilities::MPI::sum(
+      dealii::ArrayView<const double>(step_boundary_flux),
+      matrix_free.get_dof_handler().get_communicator(),
+      dealii::ArrayView<double>(total));
+    std::fill(step_boundary_flux.begin(), step_boundary_flux.end(), 0.);
+    return total;
   }
 
 

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace regolith::postprocess
 {
@@ -29,20 +30,25 @@ namespace regolith::postprocess
     /// volume follow the common columns.
     StatisticsFile(const std::string              &file_name,
                    MPI_Comm                        comm,
-                   std::uintmax_t                  resume_size = 0,
-                   const std::vector<std::string> &materials   = {},
-                   bool                            strength    = false);
+                   std::uintmax_t                  resume_size     = 0,
+                   const std::vector<std::string> &materials       = {},
+                   bool                            strength        = false,
+                   bool                            boundary_fluxes = false);
 
     /// One row; @p removed_energy: the energy taken at the energy ceilings
-    /// so far (multi-material runs: column removed_energy, so that energy +
-    /// removed_energy stays at the initial energy until waves leave).
+    /// so far (multi-material runs: column removed_energy);
+    /// @p boundary_fluxes: the time integral of the outward boundary flux
+    /// per solution component so far (DG runs: columns boundary_flux_*), so
+    /// that energy + removed_energy + boundary_flux_energy stays at the
+    /// initial energy, and likewise mass and momentum.
     void
     write(unsigned int                      step,
           double                            time,
           double                            dt,
           const dg::SolutionIntegrals<dim> &s,
           unsigned long long                n_cells,
-          double                            removed_energy = 0.);
+          double                            removed_energy  = 0.,
+          const std::vector<double>        &boundary_fluxes = {});
 
     /// Bytes written so far (rank 0; 0 elsewhere): where a resumed run
     /// continues the file.
@@ -50,8 +56,10 @@ namespace regolith::postprocess
     size() const;
 
   private:
-    unsigned int  n_materials = 0;
-    bool          strength    = false;
+    unsigned int n_materials = 0;
+    bool         strength    = false;
+    /// DG runs (the FV driver has no boundary fluxes to report).
+    bool          fluxes = false;
     std::string   file_name;
     std::ofstream out;
   };
