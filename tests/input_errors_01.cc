@@ -108,5 +108,21 @@ main(int argc, char **argv)
            valid + "subsection Initial conditions\n  set Type = expressions\n"
                    "end\n",
            {"case.prm", "--refinement-study", "2"});
+  // r-z (Geometry/Coordinate system = axisymmetric).
+  run_case("axisymmetric in 1D",
+           valid + "subsection Geometry\n  set Coordinate system = "
+                   "axisymmetric\nend\n");
+  const std::string valid_2d =
+    valid + "set Dimension = 2\nsubsection Initial conditions\n  set Type = "
+            "expressions\nend\nsubsection Geometry\n  set Global "
+            "refinements = 1\n  set Coordinate system = axisymmetric\nend\n";
+  run_case("axisymmetric with a negative radius",
+           valid_2d + "subsection Geometry\n  subsection Box\n    set Lower "
+                      "corner = -1, 0\n  end\nend\n");
+  run_case("axisymmetric axis that is not a symmetry wall",
+           valid_2d + "subsection Boundary conditions\n  set Types = 0: "
+                      "outflow\nend\n");
+  run_case("axisymmetric with the finite-volume driver",
+           valid_2d + "set Driver = finite volume\n");
   std::filesystem::remove("case.prm");
 }

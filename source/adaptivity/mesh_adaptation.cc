@@ -9,6 +9,8 @@
 #include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_dgq.h>
+#include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/grid_refinement.h>
 #include <deal.II/grid/grid_tools.h>
@@ -58,16 +60,85 @@ namespace regolith::adaptivity
      * it has the layout of the new DoFHandler (owned DoFs plus locally
      * relevant ghosts). FE_DGQ's prolongation is exact and its restriction
      * the L2 projection, so every cell's mean over the same region is kept.
+     * In r-z (@p axisymmetric) the conserved mean is the r-weighted one,
+     * which the unweighted projection does not keep: a coarsened cell gets
+     * the constant per component that restores the sum of its children's
+     * integrals of r U (carried through the change as a piecewise-constant
+     * field, with each cell's level to tell the coarsened cells).
      */
     template <int dim>
     void
     execute_with_transfer(dealii::parallel::TriangulationBase<dim> &tria,
                           dealii::DoFHandler<dim>                  &dof_handler,
-                          dg::VectorType                           &solution)
+                          dg::VectorType                           &solution,
+                          const bool axisymmetric = false)
     {
       using namespace dealii;
       const MPI_Comm              comm = tria.get_communicator();
       const hp::FECollection<dim> fe   = dof_handler.get_fe_collection();
+      const unsigned int          n_c  = fe[0].n_components();
+      const QGauss<dim>           gauss(fe[0].degree + 1);
+      // Per component: integral of r U and of r over each cell.
+      const auto radial_integrals = [&](const auto          &cell,
+                                        FEValues<dim>       &values,
+                                        std::vector<double> &integrals,
+                                        double              &volume) {
+        values.reinit(cell);
+        std::vector<Vector<double>> u(gauss.size(), Vector<double>(n_c));
+        values.get_function_values(solution, u);
+        std::fill(integrals.begin(), integrals.end(), 0.);
+        volume = 0.;
+        for (unsigned int q = 0; q < gauss.size(); ++q)
+          {
+            const double w = values.JxW(q) * values.quadrature_point(q)[0];
+            volume += w;
+            for (unsigned int c = 0; c < n_c; ++c)
+              integrals[c] += w * u[q][c];
+          }
+      };
+      const UpdateFlags flags =
+        update_values | update_JxW_values | update_quadrature_points;
+      FESystem<dim>   fe_cell(FE_DGQ<dim>(0), n_c + 1);
+      DoFHandler<dim> cell_dofs(tria);
+      dg::VectorType  cell_data;
+      std::unique_ptr<
+        parallel::distributed::SolutionTransfer<dim, dg::VectorType>>
+                                           cell_transfer;
+      std::vector<double>                  integrals(n_c);
+      std::vector<types::global_dof_index> indices(n_c + 1);
+      if (axisymmetric)
+        {
+          cell_dofs.distribute_dofs(fe_cell);
+          cell_data.reinit(cell_dofs.locally_owned_dofs(),
+                           DoFTools::extract_locally_relevant_dofs(cell_dofs),
+                           comm);
+          FEValues<dim> values(fe[0], gauss, flags);
+          solution.update_ghost_values();
+          double volume = 0.;
+          for (const auto &cell : dof_handler.active_cell_iterators())
+            if (cell->is_locally_owned())
+              {
+                radial_integrals(cell, values, integrals, volume);
+                typename DoFHandler<dim>::active_cell_iterator c(&tria,
+                                                                 cell->level(),
+                                                                 cell->index(),
+                                                                 &cell_dofs);
+                c->get_dof_indices(indices);
+                for (unsigned int i = 0; i < n_c + 1; ++i)
+                  {
+                    const unsigned int component =
+                      fe_cell.system_to_component_index(i).first;
+                    cell_data[indices[i]] = component < n_c ?
+                                              integrals[component] :
+                                              double(cell->level());
+                  }
+              }
+          cell_data.update_ghost_values();
+          cell_transfer = std::make_unique<
+            parallel::distributed::SolutionTransfer<dim, dg::VectorType>>(
+            cell_dofs);
+          cell_transfer->prepare_for_coarsening_and_refinement(cell_data);
+        }
 
       // No cell weights: every cell costs the same (one degree, one
       // system), and p4est's unweighted partition is also what a resumed
@@ -86,6 +157,52 @@ namespace regolith::adaptivity
                         comm);
         transfer.interpolate(solution);
       }
+      if (!axisymmetric)
+        return;
+      cell_dofs.distribute_dofs(fe_cell);
+      cell_data.reinit(cell_dofs.locally_owned_dofs(),
+                       DoFTools::extract_locally_relevant_dofs(cell_dofs),
+                       comm);
+      cell_transfer->interpolate(cell_data);
+      // The restriction of FE_DGQ(0) is the children's average.
+      const double  n_children = GeometryInfo<dim>::max_children_per_cell;
+      FEValues<dim> values(fe[0], gauss, flags);
+      std::vector<types::global_dof_index> solution_indices(
+        fe[0].n_dofs_per_cell());
+      double volume = 0.;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            typename DoFHandler<dim>::active_cell_iterator c(&tria,
+                                                             cell->level(),
+                                                             cell->index(),
+                                                             &cell_dofs);
+            c->get_dof_indices(indices);
+            double level = 0.;
+            for (unsigned int i = 0; i < n_c + 1; ++i)
+              if (fe_cell.system_to_component_index(i).first == n_c)
+                level = cell_data[indices[i]];
+            if (!(level > cell->level() + 0.5))
+              continue;
+            radial_integrals(cell, values, integrals, volume);
+            std::vector<double> shift(n_c);
+            for (unsigned int i = 0; i < n_c + 1; ++i)
+              {
+                const unsigned int component =
+                  fe_cell.system_to_component_index(i).first;
+                if (component < n_c)
+                  shift[component] = (n_children * cell_data[indices[i]] -
+                                      integrals[component]) /
+                                     volume;
+              }
+            // The Lagrange basis sums to one: a constant added to every
+            // nodal value of a component adds it to the function.
+            cell->get_dof_indices(solution_indices);
+            for (unsigned int i = 0; i < solution_indices.size(); ++i)
+              solution[solution_indices[i]] +=
+                shift[fe[0].system_to_component_index(i).first];
+          }
+      solution.update_ghost_values();
     }
 
 
@@ -490,12 +607,18 @@ namespace regolith::adaptivity
       {
         if (!set_flags(tria, indicator, extra_levels))
           return false;
-        execute_with_transfer(tria, dof_handler, solution);
+        execute_with_transfer(tria,
+                              dof_handler,
+                              solution,
+                              geometry.axisymmetric);
         // p4est balances across periodic faces but lets them hang; refine
         // the coarser side until every periodic face is conforming again.
         for (unsigned int pass = 0; pass < 40 && flag_periodic_mismatch(tria);
              ++pass)
-          execute_with_transfer(tria, dof_handler, solution);
+          execute_with_transfer(tria,
+                                dof_handler,
+                                solution,
+                                geometry.axisymmetric);
       }
 
     op.reinit(mapping, dof_handler);

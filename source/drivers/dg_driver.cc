@@ -217,6 +217,15 @@ namespace regolith::drivers
     checkpointing.parse_parameters(prm);
     adaptation.parse_parameters(prm, limiter, geometry, degree);
 
+    // r-z: the axis carries no flux (r = 0), but its ghost must be the
+    // mirror state for the limiter and the output to see symmetry.
+    if (geometry.axisymmetric && geometry.lower[0] == 0.)
+      check_input(problem.boundaries.type(0) ==
+                    dg::BoundaryType::reflective_wall,
+                  "Boundary conditions/Types",
+                  "boundary 0 lies on the axis r = 0 (Geometry/Coordinate "
+                  "system = axisymmetric): it must be 'reflective wall' (the "
+                  "symmetry condition)");
     check_input(!run_settings.wants("errors") || problem.solution->is_exact(),
                 "Output/Report",
                 "'errors' needs an initial condition with an exact solution");
@@ -324,11 +333,12 @@ namespace regolith::drivers
       }
 
     dg::OperatorSettings<dim> settings;
-    settings.eos        = eos;
-    settings.materials  = regions.material_list();
-    settings.flux       = flux;
-    settings.boundaries = problem.boundaries;
-    settings.limiter    = limiter;
+    settings.eos          = eos;
+    settings.materials    = regions.material_list();
+    settings.flux         = flux;
+    settings.boundaries   = problem.boundaries;
+    settings.limiter      = limiter;
+    settings.axisymmetric = geometry.axisymmetric;
     // One-lane builds (REGOLITH_SIMD=off on Debian's deal.II) gave wrong
     // cell-centric stages in tests/dg_cell_centric_01 (cause not traced; the
     // per-cell face access of deal.II 9.4 with one lane is suspected), so
@@ -754,6 +764,10 @@ namespace regolith::drivers
       for (unsigned int d = 0; d < dim; ++d)
         kept.momentum[d] += out[1 + d];
       kept.energy += out[dim + 1] + result.removed_energy;
+      // r-z: the radial momentum has the hoop force as a source (and is
+      // 0 for the body anyway); only the axial one balances.
+      if (geometry.axisymmetric)
+        kept.momentum[0] = initial_integrals.momentum[0];
       result.mass_balance = relative_change(initial_integrals.mass, kept.mass);
       result.momentum_balance = momentum_change(initial_integrals, kept);
       result.energy_balance =

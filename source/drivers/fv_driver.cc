@@ -60,6 +60,10 @@ namespace regolith::drivers
                 "'finite volume' is serial: run it on one MPI rank (got " +
                   std::to_string(n_ranks) + ")");
     geometry.parse_parameters(prm);
+    check_input(!geometry.axisymmetric,
+                "Geometry/Coordinate system",
+                "the finite-volume reference solver is Cartesian only; "
+                "'axisymmetric' runs need Driver = dg");
     check_input(geometry.boundary_id_regions.empty(),
                 "Geometry/Box/Boundary id regions",
                 "the finite-volume driver supports only the box's own "

@@ -54,6 +54,15 @@ namespace regolith::mesh
                       "box",
                       Patterns::Selection("box"),
                       "Shape of the domain.");
+    prm.declare_entry(
+      "Coordinate system",
+      "cartesian",
+      Patterns::Selection("cartesian|axisymmetric"),
+      "cartesian, or axisymmetric (2D only): x is the radius r >= 0 and y "
+      "the axis z; the equations are those of a body of revolution "
+      "(radius-weighted integrals, hoop terms; doc/axisymmetric.md). A "
+      "boundary on the axis (lower x corner 0, boundary id 0) must be "
+      "'reflective wall' (the symmetry condition).");
     prm.declare_entry("Global refinements",
                       "0",
                       Patterns::Integer(0, 20),
@@ -108,6 +117,12 @@ namespace regolith::mesh
   BoxGeometry<dim>::parse_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Geometry");
+    axisymmetric = prm.get("Coordinate system") == "axisymmetric";
+    check_input(!axisymmetric || dim == 2,
+                "Geometry/Coordinate system",
+                "'axisymmetric' is a 2D (r-z) choice; this run has "
+                "Dimension = " +
+                  std::to_string(dim));
     global_refinements = prm.get_integer("Global refinements");
     local_refinements  = prm.get_integer("Local refinements");
     // Measured: in 1D, deal.II 9.4's MatrixFree loses mass at faces between
@@ -156,6 +171,11 @@ namespace regolith::mesh
                     "each coordinate must exceed the lower corner's");
         subdivisions[d] = static_cast<unsigned int>(n[d]);
       }
+    check_input(!axisymmetric || lower[0] >= 0.,
+                "Geometry/Box/Lower corner",
+                "x is the radius with Coordinate system = axisymmetric: the "
+                "lower x corner must be >= 0 (0 puts the axis on boundary "
+                "0)");
   }
 
 
@@ -221,10 +241,9 @@ namespace regolith::mesh
 
   template <int dim>
   std::unique_ptr<dealii::parallel::TriangulationBase<dim>>
-  BoxGeometry<dim>::create_triangulation(
-    MPI_Comm                     comm,
-    const std::array<bool, dim> &periodic,
-    const bool                   adaptive) const
+  BoxGeometry<dim>::create_triangulation(MPI_Comm                     comm,
+                                         const std::array<bool, dim> &periodic,
+                                         const bool adaptive) const
   {
     using namespace dealii;
     auto tria = create_coarse_triangulation(comm, periodic, adaptive);

@@ -159,7 +159,9 @@ namespace regolith::problem
                         "Blast energy E (J; per unit length in 2D, per unit "
                         "area in 1D) of the whole line/plane/space, > 0; a "
                         "domain holding a quarter of the deposit box holds "
-                        "E/4.");
+                        "E/4. In r-z (Geometry/Coordinate system = "
+                        "axisymmetric) the energy of the whole sphere: a "
+                        "domain z >= 0 holds E/2.");
       prm.declare_entry("Deposit half width",
                         "0.05",
                         Patterns::Double(0.),
@@ -324,8 +326,12 @@ namespace regolith::problem
         dealii::Point<dim> center;
         for (unsigned int d = 0; d < dim; ++d)
           center[d] = c[d];
-        solution =
-          std::make_shared<NohProblem<dim>>(gamma, rho0, u0, p0, center);
+        solution = std::make_shared<NohProblem<dim>>(gamma,
+                                                     rho0,
+                                                     u0,
+                                                     p0,
+                                                     center,
+                                                     geometry.axisymmetric);
       }
     else if (type == "Sedov blast")
       {
@@ -362,7 +368,8 @@ namespace regolith::problem
                                                      half_width,
                                                      rho0,
                                                      p0,
-                                                     center);
+                                                     center,
+                                                     geometry.axisymmetric);
       }
     else
       {

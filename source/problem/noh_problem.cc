@@ -12,14 +12,20 @@ namespace regolith::problem
                               const double              density,
                               const double              speed,
                               const double              pressure,
-                              const dealii::Point<dim> &center)
+                              const dealii::Point<dim> &center,
+                              const bool                axisymmetric)
     : gamma(gamma)
     , density(density)
     , speed(speed)
     , pressure(pressure)
     , center(center)
+    , n(axisymmetric ? 3 : dim)
   {
     check_input(gamma > 1., "Initial conditions/Type", "Noh needs gamma > 1");
+    check_input(!axisymmetric || center[0] == 0.,
+                "Initial conditions/Noh/Center",
+                "must lie on the axis (x = r = 0) in r-z: the implosion is "
+                "spherical around it");
   }
 
 
@@ -44,7 +50,7 @@ namespace regolith::problem
         // rho0 g^(n-1) (1 + u0/D = g), the shock multiplies it by g, and the
         // momentum jump gives p = rho_pre (u0 + D) u0 = rho_pre u0^2
         // (gamma+1)/2.
-        const double pre = density * std::pow(g, dim - 1);
+        const double pre = density * std::pow(g, n - 1);
         s.density        = pre * g;
         s.pressure       = pre * speed * speed * 0.5 * (gamma + 1.);
         return s;
@@ -52,7 +58,7 @@ namespace regolith::problem
     // Cold converging gas: a fluid element at r came from r + u0 t, so
     // continuity in n dimensions compresses it by ((r + u0 t)/r)^(n-1).
     const double compression =
-      r > 0. ? std::pow(1. + speed * time / r, dim - 1) : 1.;
+      r > 0. ? std::pow(1. + speed * time / r, n - 1) : 1.;
     s.density  = density * compression;
     s.pressure = pressure * std::pow(compression, gamma);
     if (r > 0.)

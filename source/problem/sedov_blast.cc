@@ -42,15 +42,22 @@ namespace regolith::problem
                               const double              half_width,
                               const double              density,
                               const double              pressure,
-                              const dealii::Point<dim> &center)
+                              const dealii::Point<dim> &center,
+                              const bool                axisymmetric)
     : gamma(gamma)
     , energy(energy)
     , half_width(half_width)
     , density(density)
     , pressure(pressure)
     , center(center)
+    , axisymmetric(axisymmetric)
+    , n(axisymmetric ? 3 : dim)
   {
     check_input(gamma > 1., "Initial conditions/Type", "Sedov needs gamma > 1");
+    check_input(!axisymmetric || center[0] == 0.,
+                "Initial conditions/Sedov blast/Center",
+                "must lie on the axis (x = r = 0) in r-z: the blast is a "
+                "sphere around it");
 
     // Classical RK4 inwards from the shock; the profile is smooth on (0, 1]
     // and G falls like a power of xi, so a uniform grid suffices.
@@ -60,9 +67,8 @@ namespace regolith::problem
     G.resize(n_steps + 1);
     U.resize(n_steps + 1);
     P.resize(n_steps + 1);
-    Similarity y     = {{(gamma + 1.) / (gamma - 1.),
-                        2. / (gamma + 1.),
-                        2. / (gamma + 1.)}};
+    Similarity y = {
+      {(gamma + 1.) / (gamma - 1.), 2. / (gamma + 1.), 2. / (gamma + 1.)}};
     const auto store = [&](const unsigned int i) {
       G[i] = y[0];
       U[i] = y[1];
@@ -75,12 +81,12 @@ namespace regolith::problem
     for (unsigned int i = n_steps; i > 0; --i)
       {
         const double xi = xi_min + i * dxi, h = -dxi;
-        const auto   k1 = similarity_rhs(xi, y, gamma, dim);
+        const auto   k1 = similarity_rhs(xi, y, gamma, n);
         const auto   k2 =
-          similarity_rhs(xi + 0.5 * h, axpy(y, 0.5 * h, k1), gamma, dim);
+          similarity_rhs(xi + 0.5 * h, axpy(y, 0.5 * h, k1), gamma, n);
         const auto k3 =
-          similarity_rhs(xi + 0.5 * h, axpy(y, 0.5 * h, k2), gamma, dim);
-        const auto k4 = similarity_rhs(xi + h, axpy(y, h, k3), gamma, dim);
+          similarity_rhs(xi + 0.5 * h, axpy(y, 0.5 * h, k2), gamma, n);
+        const auto k4 = similarity_rhs(xi + h, axpy(y, h, k3), gamma, n);
         for (unsigned int c = 0; c < 3; ++c)
           y[c] += h / 6. * (k1[c] + 2. * k2[c] + 2. * k3[c] + k4[c]);
         store(i - 1);
@@ -89,18 +95,18 @@ namespace regolith::problem
     // Energy integral (trapezoidal rule; below xi_min the pressure is flat
     // and the kinetic energy negligible).
     double integral =
-      P[0] / (gamma - 1.) * std::pow(xi_min, dim) / static_cast<double>(dim);
+      P[0] / (gamma - 1.) * std::pow(xi_min, n) / static_cast<double>(n);
     for (unsigned int i = 0; i <= n_steps; ++i)
       {
         const double xi = xi_min + i * dxi;
         const double f  = (0.5 * G[i] * U[i] * U[i] + P[i] / (gamma - 1.)) *
-                         std::pow(xi, dim - 1);
+                         std::pow(xi, n - 1.);
         integral += (i == 0 || i == n_steps ? 0.5 : 1.) * dxi * f;
       }
-    const double sigma = dim == 1 ? 2. :
-                         dim == 2 ? 2. * dealii::numbers::PI :
-                                    4. * dealii::numbers::PI;
-    const double delta = 2. / (dim + 2.);
+    const double sigma = n == 1 ? 2. :
+                         n == 2 ? 2. * dealii::numbers::PI :
+                                  4. * dealii::numbers::PI;
+    const double delta = 2. / (n + 2.);
     alpha_value        = sigma * delta * delta * integral;
   }
 
@@ -110,7 +116,7 @@ namespace regolith::problem
   SedovBlast<dim>::shock_radius(const double time) const
   {
     return std::pow(energy * time * time / (alpha_value * density),
-                    1. / (dim + 2.));
+                    1. / (n + 2.));
   }
 
 
@@ -123,12 +129,16 @@ namespace regolith::problem
     s.pressure = pressure;
     if (time <= 0.)
       {
-        // The deposit: uniform internal energy E / (2a)^n in the box.
+        // The deposit: uniform internal energy E / V in the box, of volume
+        // (2a)^dim, or in r-z 2 pi a^3 (the cylinder r < a, |z - c| < a).
         bool inside = true;
         for (unsigned int d = 0; d < dim; ++d)
           inside = inside && std::abs(x[d] - center[d]) < half_width;
+        const double volume =
+          axisymmetric ? 2. * dealii::numbers::PI * std::pow(half_width, 3) :
+                         std::pow(2. * half_width, dim);
         if (inside)
-          s.pressure += (gamma - 1.) * energy / std::pow(2. * half_width, dim);
+          s.pressure += (gamma - 1.) * energy / volume;
         return s;
       }
 
@@ -137,7 +147,7 @@ namespace regolith::problem
     const double xi = r / R;
     if (xi >= 1.)
       return s;
-    const double dR = 2. / (dim + 2.) * R / time;
+    const double dR = 2. / (n + 2.) * R / time;
     double       g, u, p;
     if (xi <= xi_min)
       {

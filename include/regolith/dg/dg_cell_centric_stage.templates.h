@@ -110,11 +110,11 @@ namespace regolith::dg
                 rate[i] += face_rate[i];
           }
         submit_cell_flux(phi);
-        phi.integrate(cell_integration_flags, rate, true);
+        phi.integrate(integration_flags(), rate, true);
 
         // k = M^{-1} R, then the two-register update of the cell's DoFs.
         phi_w.reinit(cell);
-        inverse.apply(rate, rate);
+        apply_inverse_mass(phi_w, inverse, rate);
         if (!first_stage)
           phi_w.read_dof_values(solution);
         const Number *w =

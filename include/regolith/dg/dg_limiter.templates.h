@@ -133,8 +133,9 @@ namespace regolith::dg
         Number      volume = Number();
         for (unsigned int q = 0; q < n_qm; ++q)
           {
-            mean += phi.get_value(q) * phi.JxW(q);
-            volume += phi.JxW(q);
+            const Number weight = phi.JxW(q) * radius(phi, q);
+            mean += phi.get_value(q) * weight;
+            volume += weight;
           }
         mean /= volume;
         Number            *dofs = phi.begin_dof_values();
@@ -512,9 +513,9 @@ namespace regolith::dg
               continue;
             double volume = 0.;
             for (unsigned int q = 0; q < n; ++q)
-              volume += phi.JxW(q)[v];
+              volume += phi.JxW(q)[v] * radius(phi, q)[v];
             for (unsigned int q = 0; q < n; ++q)
-              thinc_weights[q] = phi.JxW(q)[v] / volume;
+              thinc_weights[q] = phi.JxW(q)[v] * radius(phi, q)[v] / volume;
             thinc.evaluate(gradient / norm,
                            system.sharpened_profile_mean(w_mean[v], a, b),
                            beta,
@@ -618,8 +619,9 @@ namespace regolith::dg
         Number mass = Number(), volume = Number();
         for (unsigned int q = 0; q < phi.n_q_points; ++q)
           {
-            mass += phi.get_value(q)[State::density] * phi.JxW(q);
-            volume += phi.JxW(q);
+            const Number weight = phi.JxW(q) * radius(phi, q);
+            mass += phi.get_value(q)[State::density] * weight;
+            volume += weight;
           }
         for (unsigned int v = 0;
              v < matrix_free.n_active_entries_per_cell_batch(cell);

@@ -77,6 +77,11 @@ namespace regolith::dg
     /// Use cell-centric stages (apply_cell_centric_stage()) where the mesh
     /// allows them: 2D and 3D meshes without hanging faces.
     bool cell_centric_stages = false;
+    /// 2D r-z (Geometry/Coordinate system = axisymmetric): x is the radius
+    /// r; the equations are multiplied by r, the hoop terms added, and
+    /// integrals (statistics, boundary fluxes) are over the body of
+    /// revolution (2 pi r).
+    bool axisymmetric = false;
   };
 
 

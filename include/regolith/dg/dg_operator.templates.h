@@ -118,8 +118,47 @@ namespace regolith::dg
           static_cast<unsigned int>(dealii::EvaluationFlags::values) |
           static_cast<unsigned int>(dealii::EvaluationFlags::gradients)) :
         dealii::EvaluationFlags::gradients;
+    /// r-z adds the hoop source, tested against values.
+    static constexpr auto axisymmetric_integration_flags =
+      static_cast<dealii::EvaluationFlags::EvaluationFlags>(
+        static_cast<unsigned int>(dealii::EvaluationFlags::values) |
+        static_cast<unsigned int>(dealii::EvaluationFlags::gradients));
 
     DGOperator(const OperatorSettings<dim> &settings, System system);
+
+    /// r-z (OperatorSettings::axisymmetric, 2D only).
+    const bool axisymmetric;
+
+    /// What the cell integral tests against.
+    dealii::EvaluationFlags::EvaluationFlags
+    integration_flags() const
+    {
+      return axisymmetric ? axisymmetric_integration_flags :
+                            cell_integration_flags;
+    }
+
+    /// The radius at point @p q of @p phi in r-z (x = r), else 1: the
+    /// factor of the r-z equations, which are the Cartesian ones times r
+    /// plus the hoop terms.
+    template <typename Evaluation>
+    Number
+    radius(const Evaluation &phi, const unsigned int q) const
+    {
+      if (axisymmetric)
+        return phi.quadrature_point(q)[0];
+      return Number(1.);
+    }
+
+    /// The weight of a point in integrals over the body: 2 pi r in r-z
+    /// (per radian it would be r), else 1.
+    template <typename Evaluation>
+    Number
+    body_weight(const Evaluation &phi, const unsigned int q) const
+    {
+      if (axisymmetric)
+        return Number(2. * dealii::numbers::PI) * phi.quadrature_point(q)[0];
+      return Number(1.);
+    }
 
     unsigned int
     n_solution_components() const override
@@ -394,6 +433,30 @@ namespace regolith::dg
     void
     setup_limiter();
 
+    /// In place on the DoF values @p dofs of the cell batch of @p phi (a
+    /// MassEvaluation, reinit()ed): the inverse of the mass matrix, in r-z
+    /// of the r-weighted one, exact with the k + 1 Gauss points (r times a
+    /// product of degree 2k is degree 2k + 1 per direction) and diagonal in
+    /// their Lagrange basis.
+    template <typename Inverse>
+    void
+    apply_inverse_mass(const MassEvaluation &phi,
+                       const Inverse        &inverse,
+                       Number               *dofs) const
+    {
+      if (!axisymmetric)
+        {
+          inverse.apply(dofs, dofs);
+          return;
+        }
+      inverse.fill_inverse_JxW_values(inverse_weights);
+      for (unsigned int q = 0; q < phi.n_q_points; ++q)
+        inverse_weights[q] /=
+          std::max(phi.quadrature_point(q)[0], Number(1e-300));
+      inverse.apply(inverse_weights, n_components, dofs, dofs);
+    }
+    mutable dealii::AlignedVector<Number> inverse_weights;
+
     /// Largest factor by which the interpolant through the k + 1 Gauss
     /// points (where the relaxation acts) can amplify a deviation at the
     /// other points of the cell (the Lebesgue constant of those points on
@@ -457,7 +520,8 @@ namespace regolith::dg
   template <int dim, int k, typename System>
   DGOperator<dim, k, System>::DGOperator(const OperatorSettings<dim> &settings,
                                          System                       system)
-    : settings(settings)
+    : axisymmetric(dim == 2 && settings.axisymmetric)
+    , settings(settings)
     , system(std::move(system))
   {
     // HLLC's star states assume a scalar pressure: a shear traction has
@@ -526,6 +590,7 @@ namespace regolith::dg
     point_u.resize(n_p);
     system.reserve(std::max(n_q_max, n_p));
     boundary_value.reinit(n_components);
+    inverse_weights.resize(dealii::Utilities::pow(k + 1, dim));
     rate_boundary_flux.assign(n_components, 0.);
     step_boundary_flux.assign(n_components, 0.);
     setup_far_field();
@@ -708,7 +773,7 @@ namespace regolith::dg
         // processes the cells of each range before the faces of that range,
         // and faces never touch cells of later ranges (its in-cache zeroing
         // of dst relies on the same order). So dst needs no zeroing pass.
-        phi.integrate(cell_integration_flags);
+        phi.integrate(integration_flags());
         phi.set_dof_values(dst);
       }
   }
@@ -727,19 +792,26 @@ namespace regolith::dg
                           p_m.data());
     // submit_value() and submit_gradient() overwrite what get_value() and
     // get_gradient() read at that point: read both first.
+    // r-z: r times the Cartesian terms, with div u and the distortion rate
+    // completed by the hoop strain rate u_r/r, and the hoop force
+    // -sigma_thetatheta = p - s_thetatheta on the radial momentum
+    // (doc/axisymmetric.md).
     for (unsigned int q = 0; q < n_q; ++q)
       {
-        const StateTensor w = phi.get_value(q);
+        const StateTensor w    = phi.get_value(q);
+        const Number      r    = radius(phi, q);
+        const Number hoop_rate = axisymmetric ? velocities[q][0] / r : Number();
         if constexpr (System::has_strength)
           {
             // sigma = -p I + s: the flux of m and rho E less s and s u.
-            phi.submit_value(system.nonconservative_product(
-                               w,
-                               thermo_m,
-                               q,
-                               System::velocity_gradient(w,
-                                                         phi.get_gradient(q))),
-                             q);
+            const auto  L = System::velocity_gradient(w, phi.get_gradient(q));
+            StateTensor value =
+              system.nonconservative_product(w,
+                                             thermo_m,
+                                             q,
+                                             L,
+                                             dealii::trace(L) + hoop_rate,
+                                             hoop_rate);
             auto flux     = physics::euler_flux<dim>(w, velocities[q], p_m[q]);
             const auto &s = thermo_m.deviator[q];
             for (unsigned int d = 0; d < dim; ++d)
@@ -748,16 +820,39 @@ namespace regolith::dg
                   flux[State::first_momentum + e][d] -= s[e][d];
                   flux[State::energy][d] -= s[e][d] * velocities[q][e];
                 }
+            if (axisymmetric)
+              {
+                value *= r;
+                flux *= r;
+                // s_thetatheta = -(s_rr + s_zz): s is traceless.
+                value[State::first_momentum] += p_m[q] + dealii::trace(s);
+              }
+            phi.submit_value(value, q);
             phi.submit_gradient(flux, q);
             continue;
           }
+        auto flux = physics::euler_flux<dim>(w, velocities[q], p_m[q]);
         if constexpr (System::has_nonconservative_terms)
-          phi.submit_value(system.nonconservative_coefficients(w, thermo_m, q) *
-                             System::velocity_divergence(w,
-                                                         phi.get_gradient(q)),
-                           q);
-        phi.submit_gradient(physics::euler_flux<dim>(w, velocities[q], p_m[q]),
-                            q);
+          {
+            StateTensor value =
+              system.nonconservative_coefficients(w, thermo_m, q) *
+              (System::velocity_divergence(w, phi.get_gradient(q)) + hoop_rate);
+            if (axisymmetric)
+              {
+                value *= r;
+                flux *= r;
+                value[State::first_momentum] += p_m[q];
+              }
+            phi.submit_value(value, q);
+          }
+        else if (axisymmetric)
+          {
+            StateTensor value;
+            value[State::first_momentum] = p_m[q];
+            phi.submit_value(value, q);
+            flux *= r;
+          }
+        phi.submit_gradient(flux, q);
       }
   }
 
@@ -775,12 +870,26 @@ namespace regolith::dg
     system.closure(n_q, values_of(phi_p), thermo_p, p_p.data(), c_p.data());
     system.raise_to_wave_speed_bound(n_q, thermo_m, p_m.data(), c_m.data());
     system.raise_to_wave_speed_bound(n_q, thermo_p, p_p.data(), c_p.data());
-    for (unsigned int q = 0; q < n_q; ++q)
-      submit_face_flux(submit,
-                       q,
-                       phi_m.get_value(q),
-                       phi_p.get_value(q),
-                       phi_m.get_normal_vector(q));
+    if (axisymmetric)
+      for (unsigned int q = 0; q < n_q; ++q)
+        submit_face_flux(
+          [&](const unsigned int point,
+              const StateTensor &f_m,
+              const StateTensor &f_p) {
+            const Number r = phi_m.quadrature_point(point)[0];
+            submit(point, f_m * r, f_p * r);
+          },
+          q,
+          phi_m.get_value(q),
+          phi_p.get_value(q),
+          phi_m.get_normal_vector(q));
+    else
+      for (unsigned int q = 0; q < n_q; ++q)
+        submit_face_flux(submit,
+                         q,
+                         phi_m.get_value(q),
+                         phi_p.get_value(q),
+                         phi_m.get_normal_vector(q));
   }
 
 
@@ -926,8 +1035,9 @@ namespace regolith::dg
         [&](const unsigned int point,
             const StateTensor &f,
             const StateTensor &g) {
-          outflow += f * phi.JxW(point);
-          submit(point, f, g);
+          const Number r = radius(phi, point);
+          outflow += f * (r * phi.JxW(point));
+          submit(point, f * r, g * r);
         },
         q,
         phi.get_value(q),
@@ -1092,7 +1202,7 @@ namespace regolith::dg
       {
         phi.reinit(cell);
         phi.read_dof_values(src);
-        inverse.apply(phi.begin_dof_values(), phi.begin_dof_values());
+        apply_inverse_mass(phi, inverse, phi.begin_dof_values());
         phi.set_dof_values(dst);
       }
   }
@@ -1304,12 +1414,14 @@ namespace regolith::dg
                   values_m[q][c][v] = values_m[q][c][0];
             Number energy_before = Number();
             for (unsigned int q = 0; q < n_q; ++q)
-              energy_before += values_m[q][State::energy] * phi.JxW(q);
+              energy_before +=
+                values_m[q][State::energy] * phi.JxW(q) * body_weight(phi, q);
             system.relax(n_q, values_m.data());
             Number energy_after = Number();
             for (unsigned int q = 0; q < n_q; ++q)
               {
-                energy_after += values_m[q][State::energy] * phi.JxW(q);
+                energy_after +=
+                  values_m[q][State::energy] * phi.JxW(q) * body_weight(phi, q);
                 phi.submit_dof_value(values_m[q], q);
               }
             for (unsigned int v = 0; v < n_lanes; ++v)
@@ -1330,8 +1442,10 @@ namespace regolith::dg
   void
   DGOperator<dim, k, System>::weight_boundary_fluxes(const double weight) const
   {
+    // r-z: the fluxes per radian, times 2 pi for the body.
+    const double w = axisymmetric ? 2. * dealii::numbers::PI * weight : weight;
     for (unsigned int c = 0; c < n_components; ++c)
-      step_boundary_flux[c] += weight * rate_boundary_flux[c];
+      step_boundary_flux[c] += w * rate_boundary_flux[c];
   }
 
 
@@ -1441,7 +1555,7 @@ namespace regolith::dg
           matrix_free.n_active_entries_per_cell_batch(cell);
         for (unsigned int q = 0; q < n_q; ++q)
           {
-            const Number jxw     = phi.JxW(q);
+            const Number jxw     = phi.JxW(q) * body_weight(phi, q);
             Number       kinetic = Number(), stored = Number();
             for (unsigned int d = 0; d < dim; ++d)
               kinetic += values_m[q][State::first_momentum + d] *

@@ -57,8 +57,10 @@ namespace regolith::mesh
     dealii::Point<dim>        lower, upper;
     std::vector<unsigned int> subdivisions;
     unsigned int              global_refinements = 0;
-    unsigned int              local_refinements  = 0;
-    dealii::Point<dim>        refinement_lower, refinement_upper;
+    /// Geometry/Coordinate system = axisymmetric (2D): x is the radius.
+    bool               axisymmetric      = false;
+    unsigned int       local_refinements = 0;
+    dealii::Point<dim> refinement_lower, refinement_upper;
 
     /// Smallest cell size of the uniform mesh.
     double

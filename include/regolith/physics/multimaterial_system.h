@@ -275,15 +275,18 @@ namespace regolith::physics
 
     /// As above, with the volume fractions and energies driven by the
     /// divergence @p fraction_divergence instead of I:L (faces: the mean
-    /// velocity's, while L comes from the contact velocity).
+    /// velocity's, while L comes from the contact velocity). In 2D r-z,
+    /// @p hoop_rate is L_thetatheta = u_r/r, the out-of-plane (third)
+    /// diagonal entry of L (0 in plane strain and 3D).
     StateTensor
     nonconservative_product(const StateTensor    &w,
                             const Thermodynamics &thermo,
                             const unsigned int    q,
                             const Gradient       &L,
-                            const Number          fraction_divergence) const
+                            const Number          fraction_divergence,
+                            const Number          hoop_rate = Number()) const
     {
-      const Number div = dealii::trace(L);
+      const Number div = dealii::trace(L) + hoop_rate;
       StateTensor  s =
         nonconservative_coefficients(w, thermo, q) * fraction_divergence;
       for (unsigned int m = 0; m < n_materials; ++m)
@@ -304,6 +307,13 @@ namespace regolith::physics
                     r += L[a][c] * H[c][b];
                   if (b < dim)
                     r += H[a][c] * L[b][c];
+                }
+              if constexpr (dim == 2)
+                {
+                  if (a == 2)
+                    r += hoop_rate * H[2][b];
+                  if (b == 2)
+                    r += H[a][2] * hoop_rate;
                 }
               s[first_history + m * n_history + j] =
                 thermo.distortion_rate[m][q] * r;

@@ -12,7 +12,9 @@ namespace regolith::problem
 {
   /**
    * The Sedov-Taylor point blast in an ideal gas at rest (Sedov 1959, ch. IV;
-   * Taylor 1950), planar in 1D, cylindrical in 2D, spherical in 3D.
+   * Taylor 1950), planar in 1D, cylindrical in 2D, spherical in 3D and in
+   * 2D r-z (@p axisymmetric: n = 3, the centre on the axis, E the energy of
+   * the whole sphere, deposited in the cylinder r < a, |z - c| < a).
    *
    * t = 0: the blast energy E (for the whole line, plane or space; per unit
    * area in 1D, per unit length in 2D) is spread uniformly over the box
@@ -45,7 +47,8 @@ namespace regolith::problem
                double                    half_width,
                double                    density,
                double                    pressure,
-               const dealii::Point<dim> &center);
+               const dealii::Point<dim> &center,
+               bool                      axisymmetric = false);
 
     PrimitiveState<dim>
     value(const dealii::Point<dim> &x, double time) const override;
@@ -71,7 +74,11 @@ namespace regolith::problem
   private:
     double             gamma, energy, half_width, density, pressure;
     dealii::Point<dim> center;
-    double             alpha_value = 0.;
+    /// r-z (2D): a spherical blast (n = 3) with its centre on the axis.
+    bool axisymmetric;
+    /// The symmetry: 1 planar, 2 cylindrical, 3 spherical.
+    int    n;
+    double alpha_value = 0.;
     /// G, U, P on the uniform grid xi_i = xi_min + i dxi, i = 0..n.
     double              xi_min = 0., dxi = 0.;
     std::vector<double> G, U, P;
