@@ -1,0 +1,94 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-2.1-or-later
+# SPDX-FileCopyrightText: 2026 the regolith authors
+"""Crater and momentum diagnostics of an r-z impact run (parameter_files/
+impact_phi*.prm) from its field outputs, one row per output time, written
+as RUN_DIR/impact_diagnostics.csv and printed:
+
+- compaction front: the deepest point below the original surface z0 and the
+  largest radius where the regolith (volume fraction > 1/2) has lost more
+  than 0.01 of porosity (phi0 - phi > 0.01);
+- crater: the depth on the axis (r < 0.25 m) and the largest radius of the
+  region below z0 where the regolith fraction is below 1/2 (the cavity the
+  impactor opened, steel and gas);
+- the target's momentum in the impact direction (-z), sum over the cells of
+  the regolith's partial density times the velocity, weighted by 2 pi r,
+  and beta = (that momentum) / (m_imp v_imp) for the half-space;
+- the regolith mass above z0 moving up faster than the escape speed.
+
+Interim: computed from the outputs (linear interpolation on the VTU's
+triangles), not yet a statistics.csv postprocessor of the solver.
+
+  /usr/bin/python3 scripts/impact_diagnostics.py RUN_DIR PHI0 \
+      [IMPACTOR_MASS=10000] [SPEED=5000] [ESCAPE_SPEED=0.2] [Z0=0]
+"""
+import glob
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from vtu_fields import read_step  # noqa: E402
+
+
+def diagnostics(directory, step, phi0, m_imp, speed, v_escape, z0):
+    tri, f, time = read_step(directory, step)
+    t = tri.triangles
+    x, z = tri.x[t], tri.y[t]
+    # Triangle areas and centroids; 2 pi r dA weights.
+    area = 0.5 * np.abs((x[:, 1] - x[:, 0]) * (z[:, 2] - z[:, 0]) -
+                        (x[:, 2] - x[:, 0]) * (z[:, 1] - z[:, 0]))
+    r_c, z_c = x.mean(axis=1), z.mean(axis=1)
+    weight = 2.0 * np.pi * np.abs(r_c) * area
+
+    def mean(name):
+        v = f[name]
+        return v[t].mean(axis=1) if v.ndim == 1 else v[t].mean(axis=1)
+
+    regolith = mean("volume_fraction_regolith")
+    inside = regolith > 0.5
+    compacted = inside & (phi0 - mean("porosity_regolith") > 0.01)
+    depth = z0 - z_c[compacted].min() if compacted.any() else 0.0
+    radius = np.abs(r_c[compacted]).max() if compacted.any() else 0.0
+    cavity = (~inside) & (z_c < z0)
+    on_axis = cavity & (np.abs(r_c) < 0.25)
+    crater_depth = z0 - z_c[on_axis].min() if on_axis.any() else 0.0
+    crater_radius = np.abs(r_c[cavity]).max() if cavity.any() else 0.0
+    partial = regolith * mean("density_regolith")
+    velocity = f["velocity"][t].mean(axis=1)
+    u_r, u_z = velocity[:, 0], velocity[:, 1]
+    momentum = np.sum(weight * partial * (-u_z))
+    speed_c = np.hypot(u_r, u_z)
+    escaping = (z_c > z0) & (u_z > 0.0) & (speed_c > v_escape)
+    escaping_mass = np.sum(weight[escaping] * partial[escaping])
+    return (time, depth, radius, crater_depth, crater_radius, momentum,
+            momentum / (m_imp * speed), escaping_mass)
+
+
+def main():
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    directory, phi0 = sys.argv[1], float(sys.argv[2])
+    extra = [float(a) for a in sys.argv[3:]]
+    m_imp, speed, v_escape, z0 = (extra + [10000.0, 5000.0, 0.2, 0.0][
+        len(extra):])[:4]
+    steps = sorted(int(os.path.basename(p)[9:13]) for p in
+                   glob.glob(os.path.join(directory, "solution_*.0.vtu")))
+    header = ("time,compaction_depth,compaction_radius,crater_depth,"
+              "crater_radius,target_momentum_down,beta,escaping_mass")
+    rows = [diagnostics(directory, s, phi0, m_imp, speed, v_escape, z0)
+            for s in steps]
+    out = os.path.join(directory, "impact_diagnostics.csv")
+    with open(out, "w") as f:
+        f.write(header + "\n")
+        for row in rows:
+            f.write(",".join("%.6g" % v for v in row) + "\n")
+    print(header.replace(",", "  "))
+    for row in rows:
+        print("  ".join("%.4g" % v for v in row))
+    print("wrote", out)
+
+
+if __name__ == "__main__":
+    main()

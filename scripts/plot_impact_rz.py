@@ -1,0 +1,95 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-2.1-or-later
+# SPDX-FileCopyrightText: 2026 the regolith authors
+"""The paper's Figure 3 from two r-z impact runs (parameter_files/
+impact_phi010.prm and impact_phi040.prm): the regolith's porosity change
+phi - phi0 with phi0 = 0.1 left of the axis (mirrored, r -> -r) and
+phi0 = 0.4 on the right, at the output times nearest the requested ones,
+with the steel's volume fraction 1/2 contour; one panel per time.
+
+  /usr/bin/python3 scripts/plot_impact_rz.py RUN_010 RUN_040 OUT.png \
+      [TIME_MS ...]          (default: 5 10)
+"""
+import glob
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from vtu_fields import read_step  # noqa: E402
+
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.tri import Triangulation  # noqa: E402
+
+
+def output_times(directory):
+    """(step, time) of the field outputs, from solution.pvd."""
+    steps = sorted(int(os.path.basename(f)[9:13]) for f in
+                   glob.glob(os.path.join(directory, "solution_*.0.vtu")))
+    times = {}
+    pvd = os.path.join(directory, "solution.pvd")
+    if os.path.exists(pvd):
+        for line in open(pvd):
+            if "timestep=" in line and "file=" in line:
+                t = float(line.split('timestep="')[1].split('"')[0])
+                name = line.split('file="')[1].split('"')[0]
+                times[int(name[9:13])] = t
+    return [(s, times.get(s)) for s in steps]
+
+
+def nearest(directory, t_ms):
+    pairs = [(s, t) for s, t in output_times(directory) if t is not None]
+    if not pairs:
+        sys.exit("no field output in " + directory)
+    return min(pairs, key=lambda p: abs(p[1] * 1e3 - t_ms))
+
+
+def main():
+    if len(sys.argv) < 4:
+        sys.exit(__doc__)
+    runs = {0.1: sys.argv[1], 0.4: sys.argv[2]}
+    out = sys.argv[3]
+    times = [float(x) for x in sys.argv[4:]] or [5.0, 10.0]
+    fig, axes = plt.subplots(1, len(times), figsize=(5.2 * len(times), 5.4),
+                             squeeze=False)
+    for column, t_ms in enumerate(times):
+        ax = axes[0][column]
+        ax.set_facecolor("0.8")
+        labels = []
+        for phi0, sign in ((0.1, -1.0), (0.4, 1.0)):
+            step, time = nearest(runs[phi0], t_ms)
+            tri, fields, _ = read_step(runs[phi0], step)
+            x = sign * tri.x
+            regolith = fields["volume_fraction_regolith"]
+            inside = Triangulation(
+                x, tri.y, tri.triangles,
+                mask=regolith[tri.triangles].mean(axis=1) < 0.5)
+            image = ax.tripcolor(inside, fields["porosity_regolith"] - phi0,
+                                 shading="gouraud", cmap="viridis",
+                                 vmin=-0.4, vmax=0.0)
+            ax.tricontour(Triangulation(x, tri.y, tri.triangles),
+                          fields["volume_fraction_steel"], levels=[0.5],
+                          colors="r", linewidths=0.8)
+            labels.append("phi0 = %.1f: t = %.2f ms" % (phi0, time * 1e3))
+        ax.axvline(0.0, color="k", lw=0.5)
+        ax.set_aspect("equal")
+        ax.set_xlabel("r (m): phi0 = 0.1 left, 0.4 right")
+        ax.set_ylabel("z (m)")
+        ax.set_title("; ".join(labels), fontsize=9)
+        fig.colorbar(image, ax=ax, label="porosity change phi - phi0",
+                     shrink=0.8)
+    fig.suptitle("10 t steel sphere at 5 km/s into CI/CM regolith, bulk "
+                 "density 1.26 g/cm^3 (breakage model, r-z)\nporosity "
+                 "change; grey: steel, gas, voids; red: steel fraction 1/2",
+                 fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    print("wrote", out)
+
+
+if __name__ == "__main__":
+    main()
