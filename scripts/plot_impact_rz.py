@@ -77,6 +77,8 @@ def main():
             labels.append("phi0 = %.1f: t = %.2f ms" % (phi0, time * 1e3))
         ax.axvline(0.0, color="k", lw=0.5)
         ax.set_aspect("equal")
+        ax.set_xlim(-10, 10)
+        ax.set_ylim(-12, 4)
         ax.set_xlabel("r (m): phi0 = 0.1 left, 0.4 right")
         ax.set_ylabel("z (m)")
         ax.set_title("; ".join(labels), fontsize=9)

@@ -184,6 +184,7 @@ namespace regolith::drivers
     io::CheckpointSettings::declare_parameters(prm);
     adaptivity::MeshAdaptation<dim>::declare_parameters(prm);
     problem::MaterialRegions<dim>::declare_parameters(prm);
+    postprocess::ImpactDiagnostics<dim>::declare_parameters(prm);
   }
 
 
@@ -233,6 +234,10 @@ namespace regolith::drivers
     // Several materials: their regions and states replace the Initial
     // conditions; boundaries stay (doc/multimaterial.md).
     regions.parse_parameters(prm, geometry.lower);
+    impact_diagnostics.parse_parameters(prm,
+                                        regions.material_list(),
+                                        eos,
+                                        geometry.axisymmetric);
     if (regions.n_materials() > 0)
       {
         check_input(dim <= REGOLITH_MAX_MULTIMATERIAL_DIM,
@@ -482,7 +487,8 @@ namespace regolith::drivers
                                    0,
           regions.material_list().names,
           regions.material_list().has_strength(),
-          true);
+          true,
+          impact_diagnostics.column_names());
       }
 
     std::vector<std::string> statistics_lines;
@@ -512,6 +518,14 @@ namespace regolith::drivers
 
     dg::SolutionIntegrals<dim> initial_integrals =
       op->compute_integrals(solution);
+    // Impact diagnostics' columns (none unless Impact diagnostics/Target);
+    // beta is measured against the initial momentum along -z.
+    const auto impact_columns = [&](const dg::VectorType &w) {
+      return impact_diagnostics.compute(mapping,
+                                        dof_handler,
+                                        w,
+                                        -initial_integrals.momentum[dim - 1]);
+    };
     if (!checkpoints.resuming())
       {
         write_outputs(solution, 0., initial_integrals);
@@ -522,7 +536,8 @@ namespace regolith::drivers
                             initial_integrals,
                             tria->n_global_active_cells(),
                             0.,
-                            result.boundary_fluxes);
+                            result.boundary_fluxes,
+                            impact_columns(solution));
       }
 
     // Time loop.
@@ -660,7 +675,8 @@ namespace regolith::drivers
                             op->compute_integrals(solution),
                             tria->n_global_active_cells(),
                             result.removed_energy,
-                            result.boundary_fluxes);
+                            result.boundary_fluxes,
+                            impact_columns(solution));
         if (output_now)
           {
             write_outputs(solution, time, op->compute_integrals(solution));

@@ -12,9 +12,11 @@ namespace regolith::postprocess
                                       const std::uintmax_t resume_size,
                                       const std::vector<std::string> &materials,
                                       const bool                      strength,
-                                      const bool boundary_fluxes)
+                                      const bool boundary_fluxes,
+                                      const std::vector<std::string> &extra)
     : n_materials(materials.size())
     , strength(strength)
+    , n_extra(extra.size())
     , fluxes(boundary_fluxes)
     , file_name(file_name)
   {
@@ -59,6 +61,8 @@ namespace regolith::postprocess
         for (const auto &name : materials)
           out << ",boundary_flux_mass_" << name;
       }
+    for (const auto &name : extra)
+      out << ',' << name;
     out << '\n';
     out.precision(12);
   }
@@ -72,7 +76,8 @@ namespace regolith::postprocess
                              const dg::SolutionIntegrals<dim> &s,
                              const unsigned long long          n_cells,
                              const double                      removed_energy,
-                             const std::vector<double>        &boundary_fluxes)
+                             const std::vector<double>        &boundary_fluxes,
+                             const std::vector<double>        &extra)
   {
     if (!out.is_open())
       return;
@@ -120,6 +125,8 @@ namespace regolith::postprocess
         for (unsigned int m = 0; m < n_materials; ++m)
           out << ',' << flux(dim + 2 + m);
       }
+    for (unsigned int i = 0; i < n_extra; ++i)
+      out << ',' << (i < extra.size() ? extra[i] : 0.);
     out << std::endl;
   }
 

@@ -13,6 +13,7 @@
 #include <regolith/mesh/box_geometry.h>
 #include <regolith/postprocess/error_norms.h>
 #include <regolith/postprocess/field_output.h>
+#include <regolith/postprocess/impact_diagnostics.h>
 #include <regolith/postprocess/line_probe.h>
 #include <regolith/problem/flow_problem.h>
 #include <regolith/problem/material_regions.h>
@@ -79,8 +80,9 @@ namespace regolith::drivers
     mesh::BoxGeometry<dim>                      geometry;
     problem::FlowProblem<dim>                   problem;
     /// The materials of a multi-material run (none: one material, eos).
-    problem::MaterialRegions<dim> regions;
-    postprocess::LineProbe<dim>   line_probe;
+    problem::MaterialRegions<dim>       regions;
+    postprocess::LineProbe<dim>         line_probe;
+    postprocess::ImpactDiagnostics<dim> impact_diagnostics;
 
     unsigned int           degree;
     physics::NumericalFlux flux;

@@ -33,7 +33,8 @@ namespace regolith::postprocess
                    std::uintmax_t                  resume_size     = 0,
                    const std::vector<std::string> &materials       = {},
                    bool                            strength        = false,
-                   bool                            boundary_fluxes = false);
+                   bool                            boundary_fluxes = false,
+                   const std::vector<std::string> &extra_columns   = {});
 
     /// One row; @p removed_energy: the energy taken at the energy ceilings
     /// so far (multi-material runs: column removed_energy);
@@ -48,7 +49,8 @@ namespace regolith::postprocess
           const dg::SolutionIntegrals<dim> &s,
           unsigned long long                n_cells,
           double                            removed_energy  = 0.,
-          const std::vector<double>        &boundary_fluxes = {});
+          const std::vector<double>        &boundary_fluxes = {},
+          const std::vector<double>        &extra           = {});
 
     /// Bytes written so far (rank 0; 0 elsewhere): where a resumed run
     /// continues the file.
@@ -58,6 +60,8 @@ namespace regolith::postprocess
   private:
     unsigned int n_materials = 0;
     bool         strength    = false;
+    /// Columns after the boundary fluxes (e.g. ImpactDiagnostics).
+    unsigned int n_extra = 0;
     /// DG runs (the FV driver has no boundary fluxes to report).
     bool          fluxes = false;
     std::string   file_name;

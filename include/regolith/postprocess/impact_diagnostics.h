@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: LGPL-2.1-or-later
+// SPDX-FileCopyrightText: 2026 the regolith authors
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping.h>
+
+#include <regolith/dg/dg_operator.h>
+#include <regolith/eos/equation_of_state.h>
+#include <regolith/physics/multimaterial_layout.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace regolith::postprocess
+{
+  /**
+   * Crater and momentum diagnostics of an impact along -z (the last
+   * coordinate; in r-z the axis) into a target material below the surface
+   * z = z0, as extra statistics.csv columns (subsection "Impact
+   * diagnostics", doc/impact.md):
+   * - compaction_front_depth, compaction_front_radius: the deepest point
+   *   (z0 - z) and the largest |x| (r) where the target (volume fraction
+   *   > 1/2) has lost more than the threshold of porosity (phi0 - phi);
+   * - crater_depth, crater_radius: the deepest point within one axis band
+   *   (|x| < band) and the largest |x| below z0 where the target fraction is
+   *   below 1/2 (the cavity: impactor, gas, voids), within the compaction
+   *   front's radius (+ band) for a porous target;
+   * - target_momentum: the target's momentum in the impact direction,
+   *   integral of its partial density times -u_z (2 pi r weighted in r-z),
+   *   and beta = target_momentum / the run's initial momentum in that
+   *   direction (the impactor's m v): the momentum-transfer factor of a
+   *   half-space;
+   * - escaping_mass: target mass above z0 moving up (u_z > 0) faster than
+   *   the escape speed.
+   * Evaluated at the k + 1 Gauss points of every cell.
+   */
+  template <int dim>
+  class ImpactDiagnostics
+  {
+  public:
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    /// Reads the subsection; @p materials names the target.
+    void
+    parse_parameters(dealii::ParameterHandler                   &prm,
+                     const physics::MaterialList                &materials,
+                     std::shared_ptr<const eos::EquationOfState> eos,
+                     bool                                        axisymmetric);
+
+    bool
+    enabled() const
+    {
+      return enable;
+    }
+
+    std::vector<std::string>
+    column_names() const;
+
+    /// The columns for @p solution; @p initial_momentum is the initial
+    /// momentum along -z (beta's denominator).
+    std::vector<double>
+    compute(const dealii::Mapping<dim>    &mapping,
+            const dealii::DoFHandler<dim> &dof_handler,
+            const dg::VectorType          &solution,
+            double                         initial_momentum) const;
+
+  private:
+    bool        enable       = false;
+    bool        axisymmetric = false;
+    std::string target;
+    double      surface = 0., threshold = 0.01;
+    double      escape_speed = 0.2, band = 0.25;
+    std::shared_ptr<const physics::MaterialList> materials;
+    std::shared_ptr<const eos::EquationOfState>  eos;
+  };
+} // namespace regolith::postprocess
