@@ -1064,17 +1064,19 @@ namespace regolith::dg
       {
         const StateTensor w = phi.get_value(q);
         const auto        u = physics::velocity<dim>(w);
-        physics::characteristic_ghost_state<dim>(thermo_m.rho[q],
-                                                 u,
-                                                 p_m[q],
-                                                 c_m[q],
-                                                 far_rho[far_field + q],
-                                                 far_u[far_field + q],
-                                                 far_p[far_field + q],
-                                                 phi.get_normal_vector(q),
-                                                 rho_g[q],
-                                                 velocities[q],
-                                                 p_g[q]);
+        physics::characteristic_ghost_state<dim>(
+          thermo_m.rho[q],
+          u,
+          p_m[q],
+          c_m[q],
+          far_rho[far_field + q],
+          far_u[far_field + q],
+          far_p[far_field + q],
+          phi.get_normal_vector(q),
+          rho_g[q],
+          velocities[q],
+          p_g[q],
+          !System::has_nonconservative_terms);
       }
     system.ghost_states(n_q,
                         values_of(phi),

@@ -23,6 +23,12 @@ namespace regolith::physics
    * Riemann variable (pressure-like for an outflow at rest), which is
    * non-reflecting to linear order for normally incident waves. A uniform
    * state equal to the far field is its own ghost state.
+   *
+   * With @p subsonic_entropy_wave false the entropy and shear waves take the
+   * far field only where every wave enters (supersonic inflow). Mixtures need
+   * this: their ghost keeps the interior's composition, so a far-field
+   * density of another composition (gas above a solid at the side of a
+   * domain, where u_n = -0 at rest) would be imposed on the wrong material.
    */
   template <int dim, typename Number>
   inline void
@@ -36,7 +42,8 @@ namespace regolith::physics
                              const dealii::Tensor<1, dim, Number> &normal,
                              Number                               &rho_g,
                              dealii::Tensor<1, dim, Number>       &u_g,
-                             Number                               &p_g)
+                             Number                               &p_g,
+                             const bool subsonic_entropy_wave = true)
   {
     using dealii::compare_and_apply_mask;
     using dealii::SIMDComparison;
@@ -58,7 +65,7 @@ namespace regolith::physics
     };
     const Number plus  = entering(u_n + c) * (d_p + impedance * d_u_n);
     const Number minus = entering(u_n - c) * (d_p - impedance * d_u_n);
-    const Number slow  = entering(u_n);
+    const Number slow  = entering(subsonic_entropy_wave ? u_n : u_n + c);
 
     const Number acoustic_p = Number(0.5) * (plus + minus);
     p_g                     = p + acoustic_p;
