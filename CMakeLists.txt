@@ -64,17 +64,24 @@ endforeach()
 # The multi-material system with strength (solids, doc/solids.md) for these
 # dimension:materials pairs (kept in step with
 # source/physics/multimaterial_internal.h) and degrees
-# 1..REGOLITH_MAX_SOLID_DEGREE.
-set(REGOLITH_SOLID_SYSTEMS "1:1;1:2;2:1;2:2;2:3")
+# 1..REGOLITH_MAX_SOLID_DEGREE (1..REGOLITH_MAX_SOLID_DEGREE_3D in 3D: the
+# 3D impact, parameter_files/impact_oblique_3d.prm).
+set(REGOLITH_SOLID_SYSTEMS "1:1;1:2;2:1;2:2;2:3;3:3")
 set(REGOLITH_MAX_SOLID_DEGREE 2 CACHE STRING
   "Highest degree of the operators with strength")
+set(REGOLITH_MAX_SOLID_DEGREE_3D 1 CACHE STRING
+  "Highest degree of the 3D operators with strength")
 set(REGOLITH_SOLID_DEFINITIONS)
 foreach(pair ${REGOLITH_SOLID_SYSTEMS})
   string(REPLACE ":" ";" _pair ${pair})
   list(GET _pair 0 dim)
   list(GET _pair 1 materials)
   list(APPEND REGOLITH_SOLID_DEFINITIONS REGOLITH_SOLID_${dim}D_M${materials}=1)
-  foreach(degree RANGE 1 ${REGOLITH_MAX_SOLID_DEGREE})
+  set(_max_degree ${REGOLITH_MAX_SOLID_DEGREE})
+  if(dim EQUAL 3)
+    set(_max_degree ${REGOLITH_MAX_SOLID_DEGREE_3D})
+  endif()
+  foreach(degree RANGE 1 ${_max_degree})
     set(_file ${CMAKE_BINARY_DIR}/instantiations/solid_operator_${dim}d_p${degree}_m${materials}.cc)
     configure_file(${CMAKE_SOURCE_DIR}/source/dg/solid_operator.inst.in ${_file} @ONLY)
     list(APPEND REGOLITH_INSTANTIATIONS ${_file})
@@ -89,6 +96,7 @@ target_compile_definitions(regolith_lib PUBLIC
   REGOLITH_MAX_MULTIMATERIAL_DIM=${REGOLITH_MAX_MULTIMATERIAL_DIM}
   REGOLITH_MAX_MULTIMATERIAL_DEGREE=${REGOLITH_MAX_MULTIMATERIAL_DEGREE}
   REGOLITH_MAX_SOLID_DEGREE=${REGOLITH_MAX_SOLID_DEGREE}
+  REGOLITH_MAX_SOLID_DEGREE_3D=${REGOLITH_MAX_SOLID_DEGREE_3D}
   ${REGOLITH_SOLID_DEFINITIONS}
   REGOLITH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 deal_ii_setup_target(regolith_lib)

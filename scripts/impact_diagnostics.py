@@ -11,10 +11,12 @@ as RUN_DIR/impact_diagnostics.csv and printed:
 - crater: the depth on the axis (r < 0.25 m) and the largest radius of the
   region below z0 where the regolith fraction is below 1/2 (the cavity the
   impactor opened, steel and gas);
-- the target's momentum in the impact direction (-z), sum over the cells of
+- the target's momentum in the impact direction (-z) without the escaping
+  ejecta, sum over the cells of
   the regolith's partial density times the velocity, weighted by 2 pi r,
   and beta = (that momentum) / (m_imp v_imp) for the half-space;
-- the regolith mass above z0 moving up faster than the escape speed.
+- the regolith mass above z0 moving up faster than the escape speed, and
+  beta_ejecta = 1 + its upward momentum / (m_imp v_imp).
 
 Interim: computed from the outputs (linear interpolation on the VTU's
 triangles), not yet a statistics.csv postprocessor of the solver.
@@ -58,12 +60,15 @@ def diagnostics(directory, step, phi0, m_imp, speed, v_escape, z0):
     partial = regolith * mean("density_regolith")
     velocity = f["velocity"][t].mean(axis=1)
     u_r, u_z = velocity[:, 0], velocity[:, 1]
-    momentum = np.sum(weight * partial * (-u_z))
     speed_c = np.hypot(u_r, u_z)
     escaping = (z_c > z0) & (u_z > 0.0) & (speed_c > v_escape)
     escaping_mass = np.sum(weight[escaping] * partial[escaping])
+    # The escaping ejecta leave the target (Holsapple & Housen 2012).
+    momentum = np.sum((weight * partial * (-u_z))[~escaping])
+    ejecta = np.sum((weight * partial * u_z)[escaping])
     return (time, depth, radius, crater_depth, crater_radius, momentum,
-            momentum / (m_imp * speed), escaping_mass)
+            momentum / (m_imp * speed), escaping_mass,
+            1.0 + ejecta / (m_imp * speed))
 
 
 def main():
@@ -76,7 +81,8 @@ def main():
     steps = sorted(int(os.path.basename(p)[9:13]) for p in
                    glob.glob(os.path.join(directory, "solution_*.0.vtu")))
     header = ("time,compaction_depth,compaction_radius,crater_depth,"
-              "crater_radius,target_momentum_down,beta,escaping_mass")
+              "crater_radius,target_momentum_down,beta,escaping_mass,"
+              "beta_ejecta")
     rows = [diagnostics(directory, s, phi0, m_imp, speed, v_escape, z0)
             for s in steps]
     out = os.path.join(directory, "impact_diagnostics.csv")

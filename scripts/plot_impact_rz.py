@@ -9,6 +9,8 @@ with the steel's volume fraction 1/2 contour; one panel per time.
 
   /usr/bin/python3 scripts/plot_impact_rz.py RUN_010 RUN_040 OUT.png \
       [TIME_MS ...]          (default: 5 10)
+  /usr/bin/python3 scripts/plot_impact_rz.py --single RUN PHI0 OUT.png \
+      [TIME_MS ...]          (one run, mirrored; default: its last output)
 """
 import glob
 import os
@@ -23,6 +25,7 @@ import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.colors import SymLogNorm  # noqa: E402
 from matplotlib.tri import Triangulation  # noqa: E402
 
 
@@ -51,42 +54,71 @@ def nearest(directory, t_ms):
 def main():
     if len(sys.argv) < 4:
         sys.exit(__doc__)
-    runs = {0.1: sys.argv[1], 0.4: sys.argv[2]}
-    out = sys.argv[3]
-    times = [float(x) for x in sys.argv[4:]] or [5.0, 10.0]
-    fig, axes = plt.subplots(1, len(times), figsize=(5.2 * len(times), 5.4),
+    if sys.argv[1] == "--single":
+        if len(sys.argv) < 5:
+            sys.exit(__doc__)
+        phi0 = float(sys.argv[3])
+        halves = ((sys.argv[2], phi0, -1.0), (sys.argv[2], phi0, 1.0))
+        out = sys.argv[4]
+        times = [float(x) for x in sys.argv[5:]] or [
+            output_times(sys.argv[2])[-1][1] * 1e3]
+        side = "phi0 = %.2g, mirrored" % phi0
+    else:
+        halves = ((sys.argv[1], 0.1, -1.0), (sys.argv[2], 0.4, 1.0))
+        out = sys.argv[3]
+        times = [float(x) for x in sys.argv[4:]] or [5.0, 10.0]
+        side = "phi0 = 0.1 left, 0.4 right"
+    # Row 1: the porosity change on a symmetric log scale (the 0.1-porous
+    # target changes by 1e-2, the 0.4-porous one by up to 0.4); row 2: the
+    # breakage B (damage).
+    fig, axes = plt.subplots(2, len(times), figsize=(5.2 * len(times), 9.6),
                              squeeze=False)
+    change = SymLogNorm(linthresh=1e-3, linscale=0.5, vmin=-0.4, vmax=0.4,
+                        base=10)
     for column, t_ms in enumerate(times):
-        ax = axes[0][column]
-        ax.set_facecolor("0.8")
         labels = []
-        for phi0, sign in ((0.1, -1.0), (0.4, 1.0)):
-            step, time = nearest(runs[phi0], t_ms)
-            tri, fields, _ = read_step(runs[phi0], step)
+        for row in (0, 1):
+            axes[row][column].set_facecolor("0.8")
+        for run, phi0, sign in halves:
+            step, time = nearest(run, t_ms)
+            tri, fields, _ = read_step(run, step)
             x = sign * tri.x
             regolith = fields["volume_fraction_regolith"]
             inside = Triangulation(
                 x, tri.y, tri.triangles,
                 mask=regolith[tri.triangles].mean(axis=1) < 0.5)
-            image = ax.tripcolor(inside, fields["porosity_regolith"] - phi0,
-                                 shading="gouraud", cmap="viridis",
-                                 vmin=-0.4, vmax=0.0)
-            ax.tricontour(Triangulation(x, tri.y, tri.triangles),
-                          fields["volume_fraction_steel"], levels=[0.5],
-                          colors="r", linewidths=0.8)
-            labels.append("phi0 = %.1f: t = %.2f ms" % (phi0, time * 1e3))
-        ax.axvline(0.0, color="k", lw=0.5)
-        ax.set_aspect("equal")
-        ax.set_xlim(-10, 10)
-        ax.set_ylim(-12, 4)
-        ax.set_xlabel("r (m): phi0 = 0.1 left, 0.4 right")
-        ax.set_ylabel("z (m)")
-        ax.set_title("; ".join(labels), fontsize=9)
-        fig.colorbar(image, ax=ax, label="porosity change phi - phi0",
-                     shrink=0.8)
+            # Compaction blue, bulking (dense packings dilate under shear
+            # towards the critical-state porosity, doc/impact.md) red.
+            images = [
+                axes[0][column].tripcolor(
+                    inside, fields["porosity_regolith"] - phi0,
+                    shading="gouraud", cmap="RdBu_r", norm=change),
+                axes[1][column].tripcolor(
+                    inside, fields["breakage_regolith"], shading="gouraud",
+                    cmap="magma_r", vmin=0.0, vmax=1.0)]
+            for row in (0, 1):
+                axes[row][column].tricontour(
+                    Triangulation(x, tri.y, tri.triangles),
+                    fields["volume_fraction_steel"], levels=[0.5],
+                    colors="k", linewidths=0.8)
+            label = "phi0 = %.2g: t = %.2f ms" % (phi0, time * 1e3)
+            if label not in labels:
+                labels.append(label)
+        for row, name in ((0, "porosity change phi - phi0"),
+                          (1, "breakage B")):
+            ax = axes[row][column]
+            ax.axvline(0.0, color="k", lw=0.5)
+            ax.set_aspect("equal")
+            ax.set_xlim(-10, 10)
+            ax.set_ylim(-12, 4)
+            ax.set_xlabel("r (m): " + side)
+            ax.set_ylabel("z (m)")
+            ax.set_title("; ".join(labels), fontsize=9)
+            fig.colorbar(images[row], ax=ax, label=name, shrink=0.8)
     fig.suptitle("10 t steel sphere at 5 km/s into CI/CM regolith, bulk "
                  "density 1.26 g/cm^3 (breakage model, r-z)\nporosity "
-                 "change; grey: steel, gas, voids; red: steel fraction 1/2",
+                 "change (blue: compacted, red: bulked) and breakage; grey: "
+                 "steel, gas, voids; black: steel fraction 1/2",
                  fontsize=9)
     fig.tight_layout()
     fig.savefig(out, dpi=110)

@@ -10,13 +10,19 @@
 //   down at 1 m/s; a target blob (r < 0.5, 0.5 < z < 1) moving up at 1 m/s;
 // - crater depth and radius: within one cell (0.125 m) of the cavity's 0.5;
 // - escaping mass: the blob's, 1260 pi 0.5^2 0.5 = 494.8 kg, within 1e-6;
-// - target momentum along -z: the lower target's mass minus the blob's,
-//   i.e. mass_target - 2 x the blob's (statistics.csv's own target mass;
-//   the cavity cuts cells, so that differs from 1260 (8 pi - 2/3 pi 0.5^3)
-//   by the quadrature), and beta = 1 (all the initial momentum is the
-//   target's), both within 1e-5: the diagnostics integrate at the k + 1
-//   Gauss points, the statistics with the operator's quadrature, and the
-//   integrand (partial density times m/rho) is rational (measured 4e-6).
+// - target momentum along -z without the escaping ejecta: the lower
+//   target's mass, mass_target - the blob's (statistics.csv's own target
+//   mass; the cavity cuts cells, so that differs from 1260 (8 pi - 2/3 pi
+//   0.5^3) by the quadrature); ejecta momentum: the blob's mass times
+//   1 m/s; beta = lower / (lower - blob) (the initial momentum is the lower
+//   target's minus the blob's) and beta_ejecta = 1 + blob / (lower - blob),
+//   the same: within 1e-5 (the diagnostics integrate at the k + 1 Gauss
+//   points, the statistics with the operator's quadrature, and the
+//   integrand, partial density times m/rho, is rational: measured 4e-6);
+// - shock pressure and depth: the target's pressure has a Gaussian peak of
+//   1e9 Pa (width 0.1 m) at depth 1 m: the largest value at the Gauss
+//   points within the axis band is within 10 % of it and its depth within
+//   a cell (0.125 m).
 #include <deal.II/base/mpi.h>
 
 #include <cmath>
@@ -76,7 +82,7 @@ subsection Multi-material
       "  set Reference density = 1260\nend\n",
       "1260",
       "0; y > 0 ? 1 : -1",
-      "1e5") +
+      "1e5 + 1e9 * exp(-((y + 1) / 0.1)^2)") +
     "end\n";
   const int status = multimaterial_test::run(text);
   std::printf("exit status %d\n", status);
@@ -97,14 +103,29 @@ subsection Multi-material
               rows.get("escaping_mass", 0),
               blob,
               near(rows.get("escaping_mass", 0) / blob, 1., 1e-6));
-  std::printf("target momentum %.1f, lower target minus blob %.1f within "
+  std::printf("target momentum %.1f, the lower target's %.1f within "
               "1e-5: %s\n",
               rows.get("target_momentum", 0),
-              lower - blob,
-              near(rows.get("target_momentum", 0) / (lower - blob), 1., 1e-5));
-  std::printf("beta %.6f, 1 within 1e-5: %s\n",
+              lower,
+              near(rows.get("target_momentum", 0) / lower, 1., 1e-5));
+  std::printf("ejecta momentum %.2f, the blob's %.2f within 1e-6: %s\n",
+              rows.get("ejecta_momentum", 0),
+              blob,
+              near(rows.get("ejecta_momentum", 0) / blob, 1., 1e-6));
+  const double beta = lower / (lower - blob);
+  std::printf("beta %.6f, beta_ejecta %.6f, lower / (lower - blob) %.6f "
+              "within 1e-5: %s %s\n",
               rows.get("beta", 0),
-              near(rows.get("beta", 0), 1., 1e-5));
+              rows.get("beta_ejecta", 0),
+              beta,
+              near(rows.get("beta", 0), beta, 1e-5),
+              near(rows.get("beta_ejecta", 0), beta, 1e-5));
+  std::printf("shock pressure %.3e Pa at depth %.3f m, 1e9 within 10 %% and "
+              "1 within a cell: %s %s\n",
+              rows.get("shock_pressure", 0),
+              rows.get("shock_depth", 0),
+              near(rows.get("shock_pressure", 0) / 1e9, 1., 0.1),
+              near(rows.get("shock_depth", 0), 1., 0.125));
   std::printf("compaction front (no porosity): %g %g\n",
               rows.get("compaction_front_depth", 0),
               rows.get("compaction_front_radius", 0));

@@ -91,8 +91,22 @@ namespace regolith::dg
 #else
          false},
 #endif
-        {false, false, false}};
+        {false,
+         false,
+#ifdef REGOLITH_SOLID_3D_M3
+         true}};
+#else
+         false}};
+#endif
       return dim <= 3 && n >= 1 && n <= 3 && table[dim - 1][n - 1];
+    }
+
+    // The highest compiled degree with strength in @p dim dimensions.
+    constexpr int
+    max_solid_degree(const int dim)
+    {
+      return dim == 3 ? REGOLITH_MAX_SOLID_DEGREE_3D :
+                        REGOLITH_MAX_SOLID_DEGREE;
     }
 
 
@@ -103,7 +117,7 @@ namespace regolith::dg
                  const OperatorSettings<dim> &settings)
     {
       if constexpr (solid_system_compiled(dim, n_materials) &&
-                    degree <= REGOLITH_MAX_SOLID_DEGREE)
+                    degree <= max_solid_degree(dim))
         if (requested == degree && settings.materials.size() == n_materials)
           return make_solid_operator<dim, degree, n_materials>(settings);
       if constexpr (n_materials < 3)
@@ -119,8 +133,9 @@ namespace regolith::dg
       throw InputError(
         "Parameter <Discretization/Polynomial degree>: solids (a material "
         "with strength) are compiled for degrees 1 to " +
-        std::to_string(REGOLITH_MAX_SOLID_DEGREE) + " and for " + compiled +
-        " materials; asked: " + std::to_string(dim) + "D, " +
+        std::to_string(REGOLITH_MAX_SOLID_DEGREE) + " (1 to " +
+        std::to_string(REGOLITH_MAX_SOLID_DEGREE_3D) + " in 3D) and for " +
+        compiled + " materials; asked: " + std::to_string(dim) + "D, " +
         std::to_string(settings.materials.size()) + " materials, degree " +
         std::to_string(requested));
     }

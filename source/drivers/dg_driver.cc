@@ -240,9 +240,11 @@ namespace regolith::drivers
                                         geometry.axisymmetric);
     if (regions.n_materials() > 0)
       {
-        check_input(dim <= REGOLITH_MAX_MULTIMATERIAL_DIM,
+        // Solids have their own compiled list (dg::create_dg_operator).
+        check_input(dim <= REGOLITH_MAX_MULTIMATERIAL_DIM ||
+                      regions.material_list().has_strength(),
                     "Dimension",
-                    "multi-material runs are compiled for 1 to " +
+                    "multi-material runs of fluids are compiled for 1 to " +
                       std::to_string(REGOLITH_MAX_MULTIMATERIAL_DIM) +
                       " dimensions (REGOLITH_MAX_MULTIMATERIAL_DIM)");
         check_input(degree >= 1 && degree <= REGOLITH_MAX_MULTIMATERIAL_DEGREE,

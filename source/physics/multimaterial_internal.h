@@ -61,4 +61,5 @@ namespace regolith::physics::detail
   MACRO(1, 2, true)                                   \
   MACRO(2, 1, true)                                   \
   MACRO(2, 2, true)                                   \
-  MACRO(2, 3, true)
+  MACRO(2, 3, true)                                   \
+  MACRO(3, 3, true)

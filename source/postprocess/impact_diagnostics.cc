@@ -29,7 +29,8 @@ namespace regolith::postprocess
                       "Name of the target material (a Multi-material/"
                       "Material N/Name); empty: no impact diagnostics. "
                       "Adds compaction front, crater, target momentum, beta "
-                      "and escaping mass columns to statistics.csv "
+                      "escaping mass and shock pressure columns to "
+                      "statistics.csv "
                       "(doc/impact.md).");
     prm.declare_entry("Surface height",
                       "0",
@@ -102,7 +103,11 @@ namespace regolith::postprocess
             "crater_radius",
             "target_momentum",
             "beta",
-            "escaping_mass"};
+            "escaping_mass",
+            "ejecta_momentum",
+            "beta_ejecta",
+            "shock_pressure",
+            "shock_depth"};
   }
 
 
@@ -133,6 +138,7 @@ namespace regolith::postprocess
     const unsigned int i_u        = index("velocity");
     const unsigned int i_fraction = index("volume_fraction_" + target);
     const unsigned int i_density  = index("density_" + target);
+    const unsigned int i_pressure = index("pressure_" + target);
     const bool         porous     = phi0 > 0.;
     const unsigned int i_porosity =
       porous ? index("porosity_" + target) : numbers::invalid_unsigned_int;
@@ -150,7 +156,11 @@ namespace regolith::postprocess
                                     dof_handler.get_fe().n_components()));
     std::vector<Vector<double>> fields(n_q, Vector<double>(names.size()));
 
-    double front_depth = 0., front_radius = 0., momentum = 0., escaping = 0.;
+    double front_depth = 0., front_radius = 0., momentum = 0., escaping = 0.,
+           ejecta = 0.;
+    // The target's largest pressure on the axis and its depth.
+    double shock_pressure = -std::numeric_limits<double>::max(),
+           shock_depth    = 0.;
     // Points below the surface without target: (r, depth).
     std::vector<std::pair<double, double>> cavity;
     solution.update_ghost_values();
@@ -175,14 +185,28 @@ namespace regolith::postprocess
               for (unsigned int d = 0; d < dim; ++d)
                 speed += fields[q][i_u + d] * fields[q][i_u + d];
               speed = std::sqrt(speed);
+              // Escaping ejecta leave the target: the asteroid keeps the
+              // momentum of the rest (Holsapple & Housen 2012, Icarus
+              // 221:875: beta = 1 + p_ejecta / (m v)).
               if (std::isfinite(partial) && std::isfinite(u_z))
                 {
-                  momentum += weight * partial * (-u_z);
                   if (z > surface && u_z > 0. && speed > escape_speed)
-                    escaping += weight * partial;
+                    {
+                      escaping += weight * partial;
+                      ejecta += weight * partial * u_z;
+                    }
+                  else
+                    momentum += weight * partial * (-u_z);
                 }
               if (fraction > 0.5)
                 {
+                  const double p = fields[q][i_pressure];
+                  if (r < band && z < surface && std::isfinite(p) &&
+                      p > shock_pressure)
+                    {
+                      shock_pressure = p;
+                      shock_depth    = surface - z;
+                    }
                   if (porous && phi0 - fields[q][i_porosity] > threshold)
                     {
                       front_depth  = std::max(front_depth, surface - z);
@@ -209,20 +233,28 @@ namespace regolith::postprocess
             crater_depth = std::max(crater_depth, depth);
         }
     double maxima[4] = {front_depth, front_radius, crater_depth, crater_radius};
-    double sums[2]   = {momentum, escaping};
+    double sums[3]   = {momentum, escaping, ejecta};
     Utilities::MPI::max(ArrayView<const double>(maxima, 4),
                         comm,
                         ArrayView<double>(maxima, 4));
-    Utilities::MPI::sum(ArrayView<const double>(sums, 2),
+    Utilities::MPI::sum(ArrayView<const double>(sums, 3),
                         comm,
-                        ArrayView<double>(sums, 2));
+                        ArrayView<double>(sums, 3));
+    // The depth of the rank that holds the largest pressure.
+    const double largest = Utilities::MPI::max(shock_pressure, comm);
+    const double depth =
+      Utilities::MPI::max(shock_pressure == largest ? shock_depth : -1., comm);
     return {maxima[0],
             maxima[1],
             maxima[2],
             maxima[3],
             sums[0],
             initial_momentum != 0. ? sums[0] / initial_momentum : 0.,
-            sums[1]};
+            sums[1],
+            sums[2],
+            initial_momentum != 0. ? 1. + sums[2] / initial_momentum : 0.,
+            std::max(largest, 0.),
+            std::max(depth, 0.)};
   }
 
   template class ImpactDiagnostics<1>;

@@ -29,13 +29,18 @@ namespace regolith::postprocess
    *   (|x| < band) and the largest |x| below z0 where the target fraction is
    *   below 1/2 (the cavity: impactor, gas, voids), within the compaction
    *   front's radius (+ band) for a porous target;
-   * - target_momentum: the target's momentum in the impact direction,
-   *   integral of its partial density times -u_z (2 pi r weighted in r-z),
-   *   and beta = target_momentum / the run's initial momentum in that
-   *   direction (the impactor's m v): the momentum-transfer factor of a
-   *   half-space;
-   * - escaping_mass: target mass above z0 moving up (u_z > 0) faster than
-   *   the escape speed.
+   * - target_momentum: the momentum in the impact direction of the target
+   *   without its escaping ejecta, integral of its partial density times
+   *   -u_z (2 pi r weighted in r-z), and beta = target_momentum / the run's
+   *   initial momentum in that direction (the impactor's m v): the
+   *   momentum-transfer factor of a half-space;
+   * - escaping_mass, ejecta_momentum: mass and upward momentum of the
+   *   escaping ejecta, target above z0 moving up (u_z > 0) faster than
+   *   the escape speed; beta_ejecta = 1 + ejecta_momentum / (m v), which
+   *   equals beta once the impactor has given up its momentum;
+   * - shock_pressure, shock_depth: the target's largest pressure within the
+   *   axis band below z0 and its depth (the shock's decay along the axis,
+   *   read as a curve of the two columns).
    * Evaluated at the k + 1 Gauss points of every cell.
    */
   template <int dim>

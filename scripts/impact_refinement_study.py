@@ -1,0 +1,156 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: LGPL-2.1-or-later
+# SPDX-FileCopyrightText: 2026 the regolith authors
+"""Refinement study of the r-z impact (parameter_files/impact_phi010.prm and
+impact_phi040.prm, doc/impact.md): runs both targets at several coarse
+meshes (each refined once more by the prm's Mesh refinement) and prints the
+impact diagnostics at the end time per resolution, with the change from the
+next coarser one, and the cost (wall time, peak memory summed over ranks).
+
+  /usr/bin/python3 scripts/impact_refinement_study.py run \
+      [--np N] [--meshes "8,10 16,20 32,40"] [--end 1e-2] [--out DIR] \
+      [--targets 010,040] [--binary build/regolith]
+  /usr/bin/python3 scripts/impact_refinement_study.py table DIR [--end T]
+
+`run` skips a run whose summary.json exists (delete it to redo) and writes
+DIR/<target>_<nr>x<nz>/ with the run's output and cost.txt; `table` only
+reads them. The finest cell size is 20 m / nz / 2 (one refinement level).
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+import time
+
+top = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+columns = [
+    ("compaction_front_depth", "compaction depth (m)"),
+    ("compaction_front_radius", "compaction radius (m)"),
+    ("crater_depth", "crater depth (m)"),
+    ("crater_radius", "crater radius (m)"),
+    ("compacted_volume_regolith", "compacted volume (m^3)"),
+    ("damaged_volume_regolith", "damaged volume (m^3)"),
+    ("beta", "beta"),
+    ("escaping_mass", "escaping mass (kg)"),
+]
+
+
+def run_dir(out, target, mesh):
+    return os.path.join(out, "phi%s_%sx%s" % (target, mesh[0], mesh[1]))
+
+
+def run(args):
+    meshes = [tuple(m.split(",")) for m in args.meshes.split()]
+    for mesh in meshes:
+        for target in args.targets.split(","):
+            directory = run_dir(args.out, target, mesh)
+            if os.path.exists(os.path.join(directory, "summary.json")):
+                print("done:", directory)
+                continue
+            os.makedirs(directory, exist_ok=True)
+            rss = os.path.join(directory, "rss.txt")
+            if os.path.exists(rss):
+                os.remove(rss)
+            command = [args.binary,
+                       os.path.join(top, "parameter_files",
+                                    "impact_phi%s.prm" % target),
+                       "--set", "Geometry/Box/Subdivisions=%s, %s" % mesh,
+                       "--set", "Output/Output directory=" + directory,
+                       "--set", "Time stepping/End time=%g" % args.end,
+                       "--set", "Output/Screen output=quiet"]
+            wrapper = [sys.executable,
+                       os.path.join(top, "benchmarks", "measure_rss.py"), rss]
+            if args.np > 1:
+                command = ["mpirun", "-np", str(args.np)] + wrapper + command
+            else:
+                command = wrapper + command
+            print("running:", " ".join(command), flush=True)
+            start = time.time()
+            status = subprocess.call(command)
+            wall = time.time() - start
+            memory = sum(int(line.split()[1]) for line in open(rss))
+            with open(os.path.join(directory, "cost.txt"), "w") as f:
+                f.write("ranks %d\nwall_s %.1f\npeak_rss_MB %.1f\nstatus %d\n"
+                        % (args.np, wall, memory / 1024.0, status))
+            if status != 0:
+                sys.exit("run failed (%d): %s" % (status, directory))
+
+
+def last_row(directory, end):
+    """The statistics row nearest the end time."""
+    with open(os.path.join(directory, "statistics.csv")) as f:
+        rows = list(csv.DictReader(f))
+    return min(rows, key=lambda r: abs(float(r["time"]) - end))
+
+
+def cost(directory):
+    values = {}
+    path = os.path.join(directory, "cost.txt")
+    if os.path.exists(path):
+        for line in open(path):
+            key, value = line.split()
+            values[key] = float(value)
+    summary = os.path.join(directory, "summary.json")
+    if os.path.exists(summary):
+        values["steps"] = json.load(open(summary)).get("n_steps", 0)
+    return values
+
+
+def table(args):
+    runs = {}
+    for name in sorted(os.listdir(args.dir)):
+        directory = os.path.join(args.dir, name)
+        if not os.path.exists(os.path.join(directory, "statistics.csv")):
+            continue
+        target, mesh = name.split("_")
+        nz = int(mesh.split("x")[1])
+        runs.setdefault(target, []).append((20.0 / nz / 2, directory))
+    for target in sorted(runs):
+        print("\n### phi0 = 0.%s (t = %g ms)\n" % (target[-2:], args.end * 1e3))
+        resolutions = sorted(runs[target], reverse=True)
+        header = ["finest cell (m)", "t (ms)"] + [c[1] for c in columns] + [
+            "steps", "wall (s)", "ranks", "peak memory (MB)"]
+        print("| " + " | ".join(header) + " |")
+        print("|" + "---|" * len(header))
+        previous = None
+        for h, directory in resolutions:
+            row = last_row(directory, args.end)
+            values = [float(row[c[0]]) for c in columns]
+            c = cost(directory)
+            cells = ["%.3g" % h, "%.2f" % (float(row["time"]) * 1e3)]
+            for i, v in enumerate(values):
+                text = "%.3g" % v
+                if previous is not None and previous[i] != 0.0:
+                    text += " (%+.0f%%)" % (100.0 * (v - previous[i]) /
+                                            abs(previous[i]))
+                cells.append(text)
+            cells += ["%d" % c.get("steps", 0), "%.0f" % c.get("wall_s", 0),
+                      "%d" % c.get("ranks", 0),
+                      "%.0f" % c.get("peak_rss_MB", 0)]
+            print("| " + " | ".join(cells) + " |")
+            previous = values
+    print("\n(in brackets: the change from the next coarser resolution)")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    sub = parser.add_subparsers(dest="mode", required=True)
+    r = sub.add_parser("run")
+    r.add_argument("--np", type=int, default=1)
+    r.add_argument("--meshes", default="8,10 16,20 32,40")
+    r.add_argument("--end", type=float, default=1e-2)
+    r.add_argument("--out", default="results/impact_study")
+    r.add_argument("--targets", default="010,040")
+    r.add_argument("--binary", default=os.path.join(top, "build", "regolith"))
+    t = sub.add_parser("table")
+    t.add_argument("dir")
+    t.add_argument("--end", type=float, default=1e-2)
+    args = parser.parse_args()
+    run(args) if args.mode == "run" else table(args)
+
+
+if __name__ == "__main__":
+    main()
