@@ -34,7 +34,10 @@ columns = [
     ("compacted_volume_regolith", "compacted volume (m^3)"),
     ("damaged_volume_regolith", "damaged volume (m^3)"),
     ("beta", "beta"),
+    ("beta_ejecta", "1 + p_ej/(m v)"),
     ("escaping_mass", "escaping mass (kg)"),
+    ("shock_pressure", "axis peak pressure (Pa)"),
+    ("shock_depth", "its depth (m)"),
 ]
 
 

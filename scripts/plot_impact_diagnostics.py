@@ -3,9 +3,10 @@
 # SPDX-FileCopyrightText: 2026 the regolith authors
 """The impact diagnostics of r-z runs side by side (statistics.csv with the
 `Impact diagnostics` columns, doc/impact.md): compaction front, crater,
-compacted and damaged volume, beta and escaping mass against time, and the
-shock's decay (the target's largest pressure on the axis against its
-depth). Each run is LABEL=DIRECTORY.
+compacted and damaged volume, beta (target momentum without the escaping
+ejecta over m v, and 1 + ejecta momentum over m v) and escaping mass
+against time, and the shock's decay (the target's largest pressure on the
+axis against its depth). Each run is LABEL=DIRECTORY.
 
   /usr/bin/python3 scripts/plot_impact_diagnostics.py OUT.png \
       "phi0 = 0.1=results/impact_phi010" "phi0 = 0.4=results/impact_phi040"
@@ -51,7 +52,10 @@ def main():
                label=label + ": compacted")
         a.plot(t, s["damaged_volume_regolith"], "--", color=colour,
                label=label + ": damaged (B > 0.1)")
-        axes[1][0].plot(t, s["beta"], color=colour, label=label)
+        axes[1][0].plot(t, s["beta"], color=colour, label=label + ": beta")
+        if "beta_ejecta" in s:
+            axes[1][0].plot(t, s["beta_ejecta"], "--", color=colour,
+                            label=label + ": 1 + p_ejecta / (m v)")
         axes[1][1].plot(t, s["escaping_mass"], color=colour, label=label)
         # The shock's decay: the largest pressure at each depth reached.
         depth, pressure = s["shock_depth"], s["shock_pressure"]
@@ -63,7 +67,7 @@ def main():
     titles = [("compaction front (phi0 - phi > 0.01)", "m"),
               ("crater (target fraction < 1/2)", "m"),
               ("regolith volume", "m^3"),
-              ("beta = target momentum / (m v)", ""),
+              ("momentum transfer", ""),
               ("target mass above z0 faster than 0.2 m/s upward", "kg"),
               ("shock decay: peak pressure on the axis", "GPa")]
     for a, (title, unit) in zip(axes.flat, titles):
