@@ -38,6 +38,7 @@ columns = [
     ("escaping_mass", "escaping mass (kg)"),
     ("shock_pressure", "axis peak pressure (Pa)"),
     ("shock_depth", "its depth (m)"),
+    ("removed_energy", "energy removed at ceilings (J)"),
 ]
 
 
@@ -103,6 +104,8 @@ def cost(directory):
 
 
 def table(args):
+    """Per target: one row per diagnostic, one column per resolution (the
+    change from the next coarser one in brackets), then the cost."""
     runs = {}
     for name in sorted(os.listdir(args.dir)):
         directory = os.path.join(args.dir, name)
@@ -114,27 +117,30 @@ def table(args):
     for target in sorted(runs):
         print("\n### phi0 = 0.%s (t = %g ms)\n" % (target[-2:], args.end * 1e3))
         resolutions = sorted(runs[target], reverse=True)
-        header = ["finest cell (m)", "t (ms)"] + [c[1] for c in columns] + [
-            "steps", "wall (s)", "ranks", "peak memory (MB)"]
-        print("| " + " | ".join(header) + " |")
-        print("|" + "---|" * len(header))
-        previous = None
-        for h, directory in resolutions:
-            row = last_row(directory, args.end)
-            values = [float(row[c[0]]) for c in columns]
-            c = cost(directory)
-            cells = ["%.3g" % h, "%.2f" % (float(row["time"]) * 1e3)]
-            for i, v in enumerate(values):
+        rows = [last_row(d, args.end) for _, d in resolutions]
+        costs = [cost(d) for _, d in resolutions]
+        print("| finest cell (m) | " +
+              " | ".join("%.3g" % h for h, _ in resolutions) + " |")
+        print("|---|" + "---|" * len(resolutions))
+        print("| t reached (ms) | " + " | ".join(
+            "%.2f" % (float(r["time"]) * 1e3) for r in rows) + " |")
+        for key, label in columns:
+            cells, previous = [], None
+            for r in rows:
+                v = float(r[key])
                 text = "%.3g" % v
-                if previous is not None and previous[i] != 0.0:
-                    text += " (%+.0f%%)" % (100.0 * (v - previous[i]) /
-                                            abs(previous[i]))
+                if previous is not None and previous != 0.0:
+                    text += " (%+.0f%%)" % (100.0 * (v - previous) /
+                                            abs(previous))
                 cells.append(text)
-            cells += ["%d" % c.get("steps", 0), "%.0f" % c.get("wall_s", 0),
-                      "%d" % c.get("ranks", 0),
-                      "%.0f" % c.get("peak_rss_MB", 0)]
-            print("| " + " | ".join(cells) + " |")
-            previous = values
+                previous = v
+            print("| " + label + " | " + " | ".join(cells) + " |")
+        for key, label, form in (("steps", "steps", "%d"),
+                                 ("wall_s", "wall time (s)", "%.0f"),
+                                 ("ranks", "ranks", "%d"),
+                                 ("peak_rss_MB", "peak memory (MB)", "%.0f")):
+            print("| " + label + " | " + " | ".join(
+                form % c.get(key, 0) for c in costs) + " |")
     print("\n(in brackets: the change from the next coarser resolution)")
 
 
