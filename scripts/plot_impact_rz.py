@@ -71,7 +71,8 @@ def main():
     # Row 1: the porosity change on a symmetric log scale (the 0.1-porous
     # target changes by 1e-2, the 0.4-porous one by up to 0.4); row 2: the
     # breakage B (damage).
-    fig, axes = plt.subplots(2, len(times), figsize=(5.2 * len(times), 9.6),
+    fig, axes = plt.subplots(2, len(times),
+                             figsize=(max(5.2 * len(times), 9.0), 9.6),
                              squeeze=False)
     change = SymLogNorm(linthresh=1e-3, linscale=0.5, vmin=-0.4, vmax=0.4,
                         base=10)
