@@ -2,19 +2,22 @@
 # SPDX-License-Identifier: LGPL-2.1-or-later
 # SPDX-FileCopyrightText: 2026 the regolith authors
 """Refinement study of the r-z impact (parameter_files/impact_phi010.prm and
-impact_phi040.prm, doc/impact.md): runs both targets at several coarse
-meshes (each refined once more by the prm's Mesh refinement) and prints the
+impact_phi040.prm, doc/impact.md): runs both targets at several coarse cell
+sizes (each refined once more by the prm's Mesh refinement) and prints the
 impact diagnostics at the end time per resolution, with the change from the
 next coarser one, and the cost (wall time, peak memory summed over ranks).
 
   /usr/bin/python3 scripts/impact_refinement_study.py run \
-      [--np N] [--meshes "8,10 16,20 32,40"] [--end 1e-2] [--out DIR] \
+      [--np N] [--cells "2 1 0.5"] [--end 1e-2] [--out DIR] \
       [--targets 010,040] [--binary build/regolith]
   /usr/bin/python3 scripts/impact_refinement_study.py table DIR [--end T]
 
+--cells gives the coarse cell sizes in metres: each target's domain (its
+prm's Geometry/Box corners) is divided into cells of that size, and the
+finest cell (at interfaces, shocks, the compaction front) is half of it.
 `run` skips a run whose summary.json exists (delete it to redo) and writes
-DIR/<target>_<nr>x<nz>/ with the run's output and cost.txt; `table` only
-reads them. The finest cell size is 20 m / nz / 2 (one refinement level).
+DIR/<target>_h<size>/ with the run's output and cost.txt; `table` only
+reads them.
 """
 import argparse
 import csv
@@ -33,8 +36,10 @@ columns = [
     ("crater_radius", "crater radius (m)"),
     ("compacted_volume_regolith", "compacted volume (m^3)"),
     ("damaged_volume_regolith", "damaged volume (m^3)"),
-    ("beta", "beta"),
-    ("beta_ejecta", "1 + p_ej/(m v)"),
+    ("beta", "beta (in the domain)"),
+    ("beta_total", "beta with the momentum out"),
+    ("beta_ejecta", "1 + p_ej/(m v) (in the domain)"),
+    ("beta_ejecta_total", "1 + p_ej/(m v) with the top's"),
     ("escaping_mass", "escaping mass (kg)"),
     ("shock_pressure", "axis peak pressure (Pa)"),
     ("shock_depth", "its depth (m)"),
@@ -42,15 +47,38 @@ columns = [
 ]
 
 
-def run_dir(out, target, mesh):
-    return os.path.join(out, "phi%s_%sx%s" % (target, mesh[0], mesh[1]))
+def run_dir(out, target, cell):
+    return os.path.join(out, "phi%s_h%g" % (target, cell))
+
+
+def prm_file(target):
+    return os.path.join(top, "parameter_files", "impact_phi%s.prm" % target)
+
+
+def subdivisions(target, cell):
+    """Cells of size @p cell across the prm's box (Geometry/Box)."""
+    corners = {}
+    for line in open(prm_file(target)):
+        words = line.split("=")
+        key = words[0].replace("set", "").strip()
+        if key in ("Lower corner", "Upper corner"):
+            corners[key] = [float(x) for x in words[1].split("#")[0].split(",")]
+    lower, upper = corners["Lower corner"], corners["Upper corner"]
+    counts = []
+    for a, b in zip(lower, upper):
+        n = (b - a) / cell
+        if abs(n - round(n)) > 1e-9 or round(n) < 1:
+            sys.exit("--cells %g does not divide the box of %s (%g m)"
+                     % (cell, prm_file(target), b - a))
+        counts.append(int(round(n)))
+    return counts
 
 
 def run(args):
-    meshes = [tuple(m.split(",")) for m in args.meshes.split()]
-    for mesh in meshes:
+    cells = [float(h) for h in args.cells.split()]
+    for cell in cells:
         for target in args.targets.split(","):
-            directory = run_dir(args.out, target, mesh)
+            directory = run_dir(args.out, target, cell)
             if os.path.exists(os.path.join(directory, "summary.json")):
                 print("done:", directory)
                 continue
@@ -58,10 +86,9 @@ def run(args):
             rss = os.path.join(directory, "rss.txt")
             if os.path.exists(rss):
                 os.remove(rss)
-            command = [args.binary,
-                       os.path.join(top, "parameter_files",
-                                    "impact_phi%s.prm" % target),
-                       "--set", "Geometry/Box/Subdivisions=%s, %s" % mesh,
+            mesh = subdivisions(target, cell)
+            command = [args.binary, prm_file(target),
+                       "--set", "Geometry/Box/Subdivisions=%d, %d" % tuple(mesh),
                        "--set", "Output/Output directory=" + directory,
                        "--set", "Time stepping/End time=%g" % args.end,
                        "--set", "Output/Screen output=quiet"]
@@ -112,8 +139,9 @@ def table(args):
         if not os.path.exists(os.path.join(directory, "statistics.csv")):
             continue
         target, mesh = name.split("_")
-        nz = int(mesh.split("x")[1])
-        runs.setdefault(target, []).append((20.0 / nz / 2, directory))
+        if not mesh.startswith("h"):
+            continue
+        runs.setdefault(target, []).append((float(mesh[1:]) / 2, directory))
     for target in sorted(runs):
         print("\n### phi0 = 0.%s (t = %g ms)\n" % (target[-2:], args.end * 1e3))
         resolutions = sorted(runs[target], reverse=True)
@@ -127,6 +155,10 @@ def table(args):
         for key, label in columns:
             cells, previous = [], None
             for r in rows:
+                if key not in r:
+                    cells.append("-")
+                    previous = None
+                    continue
                 v = float(r[key])
                 text = "%.3g" % v
                 if previous is not None and previous != 0.0:
@@ -149,7 +181,7 @@ def main():
     sub = parser.add_subparsers(dest="mode", required=True)
     r = sub.add_parser("run")
     r.add_argument("--np", type=int, default=1)
-    r.add_argument("--meshes", default="8,10 16,20 32,40")
+    r.add_argument("--cells", default="2 1 0.5")
     r.add_argument("--end", type=float, default=1e-2)
     r.add_argument("--out", default="results/impact_study")
     r.add_argument("--targets", default="010,040")

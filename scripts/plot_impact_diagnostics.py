@@ -52,9 +52,14 @@ def main():
                label=label + ": compacted")
         a.plot(t, s["damaged_volume_regolith"], "--", color=colour,
                label=label + ": damaged (B > 0.1)")
-        axes[1][0].plot(t, s["beta"], color=colour, label=label + ": beta")
+        # With the momentum carried out through the boundaries where the
+        # run has it (beta_total), else in the domain.
+        total = "beta_total" in s
+        axes[1][0].plot(t, s["beta_total" if total else "beta"],
+                        color=colour, label=label + ": beta")
         if "beta_ejecta" in s:
-            axes[1][0].plot(t, s["beta_ejecta"], "--", color=colour,
+            axes[1][0].plot(t, s["beta_ejecta_total" if total else
+                                 "beta_ejecta"], "--", color=colour,
                             label=label + ": 1 + p_ejecta / (m v)")
         axes[1][1].plot(t, s["escaping_mass"], color=colour, label=label)
         # The shock's decay: the largest pressure at each depth reached.

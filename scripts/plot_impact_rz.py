@@ -71,6 +71,12 @@ def main():
     # Row 1: the porosity change on a symmetric log scale (the 0.1-porous
     # target changes by 1e-2, the 0.4-porous one by up to 0.4); row 2: the
     # breakage B (damage).
+    # The window: the narrower run's radius, at most 18 m (the 40 %
+    # target's compaction front is 16 m out at 10 ms).
+    window = 18.0
+    for run, _, _ in halves:
+        tri, _, _ = read_step(run, output_times(run)[0][0])
+        window = min(window, float(tri.x.max()))
     fig, axes = plt.subplots(2, len(times),
                              figsize=(max(5.2 * len(times), 9.0), 9.6),
                              squeeze=False)
@@ -110,8 +116,8 @@ def main():
             ax = axes[row][column]
             ax.axvline(0.0, color="k", lw=0.5)
             ax.set_aspect("equal")
-            ax.set_xlim(-10, 10)
-            ax.set_ylim(-12, 4)
+            ax.set_xlim(-window, window)
+            ax.set_ylim(-window - 2.0, 4)
             ax.set_xlabel("r (m): " + side)
             ax.set_ylabel("z (m)")
             ax.set_title("; ".join(labels), fontsize=9)

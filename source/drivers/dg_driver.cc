@@ -20,6 +20,7 @@
 #include <regolith/postprocess/statistics_file.h>
 #include <regolith/problem/initial_state_check.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -363,7 +364,28 @@ namespace regolith::drivers
     result.n_cells     = tria->n_global_active_cells();
     result.n_dofs      = dof_handler.n_dofs();
     result.n_rk_stages = integrator.n_stages();
-    result.boundary_fluxes.assign(op->n_solution_components(), 0.);
+    // The boundary ids of the columns: the initial mesh's (the operator's
+    // list may change with the mesh, e.g. in 1D; fluxes are added by id).
+    // (From the boundary faces: in 1D a refined mesh's get_boundary_ids()
+    // lists more, so a resumed run would have other columns.)
+    const std::vector<dealii::types::boundary_id> flux_ids = [&]() {
+      std::vector<dealii::types::boundary_id> ids;
+      for (const auto &cell : tria->active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->at_boundary(f) &&
+                std::find(ids.begin(),
+                          ids.end(),
+                          cell->face(f)->boundary_id()) == ids.end())
+              ids.push_back(cell->face(f)->boundary_id());
+      ids = dealii::Utilities::MPI::compute_set_union(ids, comm);
+      std::sort(ids.begin(), ids.end());
+      return ids;
+    }();
+    result.boundary_fluxes.assign(op->n_solution_components() *
+                                    (1 + flux_ids.size()),
+                                  0.);
+    impact_diagnostics.check_boundaries(flux_ids);
 
     log.banner(dim,
                degree,
@@ -490,7 +512,8 @@ namespace regolith::drivers
           regions.material_list().names,
           regions.material_list().has_strength(),
           true,
-          impact_diagnostics.column_names());
+          impact_diagnostics.column_names(),
+          std::vector<unsigned int>(flux_ids.begin(), flux_ids.end()));
       }
 
     std::vector<std::string> statistics_lines;
@@ -526,7 +549,9 @@ namespace regolith::drivers
       return impact_diagnostics.compute(mapping,
                                         dof_handler,
                                         w,
-                                        -initial_integrals.momentum[dim - 1]);
+                                        -initial_integrals.momentum[dim - 1],
+                                        result.boundary_fluxes,
+                                        flux_ids);
     };
     if (!checkpoints.resuming())
       {
@@ -576,6 +601,15 @@ namespace regolith::drivers
         result.removed_energy      = s.removed_energy;
         if (s.boundary_fluxes.size() == result.boundary_fluxes.size())
           result.boundary_fluxes = s.boundary_fluxes;
+        else if (s.boundary_fluxes.size() == op->n_solution_components())
+          {
+            std::copy(s.boundary_fluxes.begin(),
+                      s.boundary_fluxes.end(),
+                      result.boundary_fluxes.begin());
+            log.message("The checkpoint has no boundary fluxes per boundary "
+                        "id (written before 2026-12-22): boundary<id>_flux_* "
+                        "in statistics.csv count from this step on.");
+          }
         else
           log.message("The checkpoint has no boundary fluxes (written "
                       "before 2026-12-21): boundary_flux_* in "
@@ -648,8 +682,21 @@ namespace regolith::drivers
             if (all_admissible())
               {
                 result.removed_energy += removed;
-                for (unsigned int c = 0; c < fluxes.size(); ++c)
+                // The whole boundary's, then by id into the columns' order.
+                const unsigned int n_c = op->n_solution_components();
+                const auto        &ids = op->boundary_ids();
+                for (unsigned int c = 0; c < n_c; ++c)
                   result.boundary_fluxes[c] += fluxes[c];
+                for (unsigned int i = 0; i < ids.size(); ++i)
+                  {
+                    const auto at =
+                      std::find(flux_ids.begin(), flux_ids.end(), ids[i]);
+                    if (at != flux_ids.end())
+                      for (unsigned int c = 0; c < n_c; ++c)
+                        result
+                          .boundary_fluxes[n_c * (1 + (at - flux_ids.begin())) +
+                                           c] += fluxes[n_c * (1 + i) + c];
+                  }
                 break;
               }
             if (retry == run_settings.max_step_retries)

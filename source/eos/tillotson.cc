@@ -110,7 +110,8 @@ namespace regolith::eos
                                       const double E,
                                       double      &P,
                                       double      &P_rho,
-                                      double      &P_E) const
+                                      double      &P_E,
+                                      const bool   limited) const
   {
     const double eta = rho / rho0;
     const double mu  = eta - 1.;
@@ -135,7 +136,7 @@ namespace regolith::eos
     // Tension cutoff: ramp the cold terms A mu + B mu^2 of Pc (used in
     // regions 2, 3) linearly to 0 between eta_cut and eta_zero; the
     // thermal part (a + b/omega) rho E is kept.
-    if (tension_cutoff_start > 0. && eta < tension_cutoff_start)
+    if (limited && tension_cutoff_start > 0. && eta < tension_cutoff_start)
       {
         const double width = tension_cutoff_start - tension_cutoff_zero;
         const bool   zero  = eta <= tension_cutoff_zero;
@@ -184,7 +185,7 @@ namespace regolith::eos
           }
       }
 
-    if (P < minimum_pressure)
+    if (limited && P < minimum_pressure)
       {
         P     = minimum_pressure;
         P_rho = 0.;

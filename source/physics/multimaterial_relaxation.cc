@@ -434,9 +434,14 @@ namespace regolith::physics
                                            t.c_k[m].data(),
                                            alpha);
         // dp_k/de_k at constant rho_k (= rho_k Gamma_k) by a difference.
+        // The step is large (1e-4 relative): the weights need a few digits,
+        // while a step near sqrt(eps) turns the rounding of p_k into 1e-9
+        // relative noise in dp_k/de_k, which differs wherever the input
+        // differs in its last bit (e.g. between rank counts, from the order
+        // of the face sums), and the ceilings and THINC then amplify it.
         for (unsigned int q = 0; q < n; ++q)
           e_ghost[q] =
-            t.e_k[m][q] + Number(1e-7) * (std::abs(t.e_k[m][q]) +
+            t.e_k[m][q] + Number(1e-4) * (std::abs(t.e_k[m][q]) +
                                           t.c_k[m][q] * t.c_k[m][q] + one);
         materials.pressure(m,
                            n,
@@ -544,68 +549,81 @@ namespace regolith::physics
               }
           }
     else
-      for (unsigned int it = 0; it < materials.max_relaxation_iterations; ++it)
-        {
-          material_states(n, states, t);
-          for (unsigned int m = 0; m < n_materials; ++m)
-            materials.pressure_and_sound_speed(m,
-                                               n,
-                                               t.rho_k[m].data(),
-                                               t.e_k[m].data(),
-                                               t.p_k[m].data(),
-                                               t.c_k[m].data(),
-                                               t.distension(materials, m));
-          bool converged = true;
-          for (unsigned int q = 0; q < n; ++q)
-            {
-              std::array<Number, n_materials> bulk, da;
-              Number num = Number(), den = Number(), valid(1.);
-              for (unsigned int m = 0; m < n_materials; ++m)
-                {
-                  const Number is_present = present(q, m);
-                  bulk[m] = t.rho_k[m][q] * t.c_k[m][q] * t.c_k[m][q];
-                  // A present material with a NaN or non-positive modulus or
-                  // pressure leaves the lane alone.
-                  const Number usable =
-                    greater(bulk[m], tiny) *
-                    greater(std::abs(t.p_k[m][q]) + one, zero);
-                  valid = std::min(valid, std::max(usable, one - is_present));
-                  const Number a_k = select(is_present * usable,
-                                            w[q][first_volume_fraction + m]);
-                  num +=
-                    select(is_present * usable, a_k * t.p_k[m][q] / bulk[m]);
-                  den += select(is_present * usable, a_k / bulk[m]);
-                }
-              valid               = valid * greater(den, tiny);
-              const Number p_star = select(valid, num / den);
-              // The step, damped per lane to keep every a_k >= a_min.
-              Number beta(1.), error = Number();
-              for (unsigned int m = 0; m < n_materials; ++m)
-                {
-                  const Number a_k = w[q][first_volume_fraction + m];
-                  da[m]            = select(valid * present(q, m),
-                                 a_k * (t.p_k[m][q] - p_star) / bulk[m]);
-                  error =
-                    std::max(error, std::abs(da[m]) / std::max(a_k, a_min));
-                  const Number room = Number(0.9) * (a_k - a_min);
-                  beta              = dealii::compare_and_apply_mask<
-                    dealii::SIMDComparison::less_than>(
-                    da[m],
-                    zero,
-                    std::min(beta, room / (tiny - da[m])),
-                    beta);
-                }
-              for (unsigned int v = 0; v < n_simd_lanes; ++v)
-                converged = converged && !(error[v] > tolerance[v]);
-              for (unsigned int m = 0; m < n_materials; ++m)
-                {
-                  w[q][first_volume_fraction + m] += beta * da[m];
-                  w[q][first_partial_energy + m] -= beta * p_star * da[m];
-                }
-            }
-          if (converged)
-            break;
-        }
+      {
+        // Lanes that have converged stop (active = 0), so that a point's
+        // result does not depend on the other points of its batch.
+        static thread_local dealii::AlignedVector<Number> active;
+        if (active.size() < n)
+          active.resize(n);
+        for (unsigned int q = 0; q < n; ++q)
+          active[q] = one;
+        for (unsigned int it = 0; it < materials.max_relaxation_iterations;
+             ++it)
+          {
+            material_states(n, states, t);
+            for (unsigned int m = 0; m < n_materials; ++m)
+              materials.pressure_and_sound_speed(m,
+                                                 n,
+                                                 t.rho_k[m].data(),
+                                                 t.e_k[m].data(),
+                                                 t.p_k[m].data(),
+                                                 t.c_k[m].data(),
+                                                 t.distension(materials, m));
+            bool converged = true;
+            for (unsigned int q = 0; q < n; ++q)
+              {
+                std::array<Number, n_materials> bulk, da;
+                Number num = Number(), den = Number(), valid(1.);
+                for (unsigned int m = 0; m < n_materials; ++m)
+                  {
+                    const Number is_present = present(q, m);
+                    bulk[m] = t.rho_k[m][q] * t.c_k[m][q] * t.c_k[m][q];
+                    // A present material with a NaN or non-positive modulus or
+                    // pressure leaves the lane alone.
+                    const Number usable =
+                      greater(bulk[m], tiny) *
+                      greater(std::abs(t.p_k[m][q]) + one, zero);
+                    valid = std::min(valid, std::max(usable, one - is_present));
+                    const Number a_k = select(is_present * usable,
+                                              w[q][first_volume_fraction + m]);
+                    num +=
+                      select(is_present * usable, a_k * t.p_k[m][q] / bulk[m]);
+                    den += select(is_present * usable, a_k / bulk[m]);
+                  }
+                valid               = valid * greater(den, tiny);
+                const Number p_star = select(valid, num / den);
+                // The step, damped per lane to keep every a_k >= a_min.
+                Number beta(1.), error = Number();
+                for (unsigned int m = 0; m < n_materials; ++m)
+                  {
+                    const Number a_k = w[q][first_volume_fraction + m];
+                    da[m]            = select(valid * present(q, m),
+                                   a_k * (t.p_k[m][q] - p_star) / bulk[m]);
+                    error =
+                      std::max(error, std::abs(da[m]) / std::max(a_k, a_min));
+                    const Number room = Number(0.9) * (a_k - a_min);
+                    beta              = dealii::compare_and_apply_mask<
+                      dealii::SIMDComparison::less_than>(
+                      da[m],
+                      zero,
+                      std::min(beta, room / (tiny - da[m])),
+                      beta);
+                  }
+                beta = beta * active[q];
+                for (unsigned int m = 0; m < n_materials; ++m)
+                  {
+                    w[q][first_volume_fraction + m] += beta * da[m];
+                    w[q][first_partial_energy + m] -= beta * p_star * da[m];
+                  }
+                // This step was the lane's last where it met the tolerance.
+                active[q] = active[q] * greater(error, tolerance);
+                for (unsigned int v = 0; v < n_simd_lanes; ++v)
+                  converged = converged && !(active[q][v] > 0.);
+              }
+            if (converged)
+              break;
+          }
+      }
 
     // Energy ceilings (MaterialList::energy_ceiling()): what a present
     // material holds above its ceiling leaves the mixture (the operator
@@ -681,11 +699,12 @@ namespace regolith::physics
       }
     for (unsigned int m = 0; m < n_materials; ++m)
       {
-        // History of material m: B'e, then eps_p, phi, B, G, D per mass
-        // (physics::MultiMaterialLayout).
+        // History of material m: B'e, then eps_p, phi, B, G, D, eps_c per
+        // mass (physics::MultiMaterialLayout).
         const unsigned int h     = first_history + m * n_history,
                            h_eps = h + n_distortion, h_phi = h_eps + 1,
-                           h_B = h_eps + 2, h_G = h_eps + 3, h_D = h_eps + 4;
+                           h_B = h_eps + 2, h_G = h_eps + 3, h_D = h_eps + 4,
+                           h_C = h_eps + 5;
         const bool   porous    = materials.is_porous(m);
         const double G_initial = materials.shear_modulus(m);
         unsigned int count     = 0;
@@ -722,17 +741,21 @@ namespace regolith::physics
                   if (!compacts)
                     continue;
                 }
+              // Every field from this point's state (the scratch holds the
+              // last batch's points otherwise).
               material::PointState &state = states[count];
+              state                       = material::PointState();
               // The isochoric B'e (physics::distortion_determinant()): its
               // stored energy is the solver's, and restoring det B'e = 1
               // releases nothing.
-              state.distortion     = solid ? B / std::cbrt(det) :
-                                             dealii::SymmetricTensor<2, 3>(
+              state.distortion        = solid ? B / std::cbrt(det) :
+                                                dealii::SymmetricTensor<2, 3>(
                                            dealii::unit_symmetric_tensor<3>());
-              state.plastic_strain = w[q][h_eps][v] / mass;
-              state.porosity       = porosity_at(w[q], m)[v];
-              state.breakage       = std::max(w[q][h_B][v] / mass, 0.);
-              rho[count]           = mass / a_k;
+              state.plastic_strain    = w[q][h_eps][v] / mass;
+              state.compaction_strain = w[q][h_C][v] / mass;
+              state.porosity          = porosity_at(w[q], m)[v];
+              state.breakage          = std::max(w[q][h_B][v] / mass, 0.);
+              rho[count]              = mass / a_k;
               W[count] = solid ? 0.5 * shear_modulus_at(w[q], m)[v] *
                                    (dealii::trace(state.distortion) - 3.) :
                                  0.;
@@ -785,6 +808,7 @@ namespace regolith::physics
                 w[q][h_G][v] = mass * G;
               }
             w[q][h_eps][v] = mass * states[i].plastic_strain;
+            w[q][h_C][v]   = mass * states[i].compaction_strain;
             if (porous)
               {
                 w[q][h_phi][v] = mass * states[i].porosity;

@@ -53,6 +53,21 @@ namespace regolith::postprocess
                       Patterns::Double(0.),
                       "Half width around the axis x = 0 within which the "
                       "crater depth is measured, m, > 0.");
+    prm.declare_entry("Target boundaries",
+                      "",
+                      Patterns::List(Patterns::Integer(0)),
+                      "Boundary ids through which the target's momentum "
+                      "leaves the domain (the open sides below the surface, "
+                      "the bottom): the -z momentum carried out there, less "
+                      "the far field's pressure force, is the target's too "
+                      "(columns target_momentum_out, beta_total).");
+    prm.declare_entry("Ejecta boundaries",
+                      "",
+                      Patterns::List(Patterns::Integer(0)),
+                      "Boundary ids above the surface through which ejecta "
+                      "leave (the top): the +z momentum carried out there "
+                      "counts as escaping ejecta (columns "
+                      "ejecta_momentum_out, beta_ejecta_total).");
     prm.leave_subsection();
   }
 
@@ -66,11 +81,20 @@ namespace regolith::postprocess
     const bool                                  rz)
   {
     prm.enter_subsection("Impact diagnostics");
-    target       = prm.get("Target");
-    surface      = prm.get_double("Surface height");
-    threshold    = prm.get_double("Compaction threshold");
-    escape_speed = prm.get_double("Escape speed");
-    band         = prm.get_double("Axis band");
+    target         = prm.get("Target");
+    surface        = prm.get_double("Surface height");
+    threshold      = prm.get_double("Compaction threshold");
+    escape_speed   = prm.get_double("Escape speed");
+    band           = prm.get_double("Axis band");
+    const auto ids = [&](const std::string &name) {
+      std::vector<dealii::types::boundary_id> list;
+      for (const auto &word :
+           dealii::Utilities::split_string_list(prm.get(name)))
+        list.push_back(dealii::Utilities::string_to_int(word));
+      return list;
+    };
+    target_boundaries = ids("Target boundaries");
+    ejecta_boundaries = ids("Ejecta boundaries");
     prm.leave_subsection();
     enable       = !target.empty();
     axisymmetric = rz;
@@ -107,16 +131,45 @@ namespace regolith::postprocess
             "ejecta_momentum",
             "beta_ejecta",
             "shock_pressure",
-            "shock_depth"};
+            "shock_depth",
+            "target_momentum_out",
+            "ejecta_momentum_out",
+            "beta_total",
+            "beta_ejecta_total"};
+  }
+
+
+  template <int dim>
+  void
+  ImpactDiagnostics<dim>::check_boundaries(
+    const std::vector<dealii::types::boundary_id> &mesh_ids) const
+  {
+    if (!enable)
+      return;
+    std::string known;
+    for (const auto id : mesh_ids)
+      known += (known.empty() ? "" : ", ") + std::to_string(id);
+    for (const auto *list : {&target_boundaries, &ejecta_boundaries})
+      for (const auto id : *list)
+        check_input(std::find(mesh_ids.begin(), mesh_ids.end(), id) !=
+                      mesh_ids.end(),
+                    std::string("Impact diagnostics/") +
+                      (list == &target_boundaries ? "Target boundaries" :
+                                                    "Ejecta boundaries"),
+                    std::to_string(id) + " is not a boundary id of the mesh (" +
+                      known + ")");
   }
 
 
   template <int dim>
   std::vector<double>
-  ImpactDiagnostics<dim>::compute(const dealii::Mapping<dim>    &mapping,
-                                  const dealii::DoFHandler<dim> &dof_handler,
-                                  const dg::VectorType          &solution,
-                                  const double initial_momentum) const
+  ImpactDiagnostics<dim>::compute(
+    const dealii::Mapping<dim>                    &mapping,
+    const dealii::DoFHandler<dim>                 &dof_handler,
+    const dg::VectorType                          &solution,
+    const double                                   initial_momentum,
+    const std::vector<double>                     &boundary_fluxes,
+    const std::vector<dealii::types::boundary_id> &boundary_ids) const
   {
     using namespace dealii;
     if (!enable)
@@ -244,17 +297,42 @@ namespace regolith::postprocess
     const double largest = Utilities::MPI::max(shock_pressure, comm);
     const double depth =
       Utilities::MPI::max(shock_pressure == largest ? shock_depth : -1., comm);
+    // What left through the boundaries: the z momentum flux per boundary id
+    // (dg::DGOperatorBase::take_boundary_fluxes(), far-field pressure
+    // force removed), -z for the target's, +z for the ejecta's.
+    double             target_out = 0., ejecta_out = 0.;
+    const unsigned int n_components =
+      boundary_fluxes.size() / (1 + boundary_ids.size());
+    for (unsigned int i = 0; i < boundary_ids.size(); ++i)
+      {
+        const double flux_z = boundary_fluxes[n_components * (1 + i) + dim];
+        const auto   listed = [&](const auto &list) {
+          return std::find(list.begin(), list.end(), boundary_ids[i]) !=
+                 list.end();
+        };
+        if (listed(target_boundaries))
+          target_out -= flux_z;
+        if (listed(ejecta_boundaries))
+          ejecta_out += flux_z;
+      }
+    const auto ratio = [&](const double p) {
+      return initial_momentum != 0. ? p / initial_momentum : 0.;
+    };
     return {maxima[0],
             maxima[1],
             maxima[2],
             maxima[3],
             sums[0],
-            initial_momentum != 0. ? sums[0] / initial_momentum : 0.,
+            ratio(sums[0]),
             sums[1],
             sums[2],
-            initial_momentum != 0. ? 1. + sums[2] / initial_momentum : 0.,
+            1. + ratio(sums[2]),
             std::max(largest, 0.),
-            std::max(depth, 0.)};
+            std::max(depth, 0.),
+            target_out,
+            ejecta_out,
+            ratio(sums[0] + target_out),
+            1. + ratio(sums[2] + ejecta_out)};
   }
 
   template class ImpactDiagnostics<1>;

@@ -133,7 +133,7 @@ namespace regolith::postprocess
                                                 materials->has_strength()};
     // VectorTools::point_values needs the number of components at compile
     // time: the fluid systems, and those with strength (per material B'e,
-    // eps_p, phi, B, G, D: MultiMaterialLayout::n_history()).
+    // eps_p, phi, B, G, D, eps_c: MultiMaterialLayout::n_history()).
     const auto states_of = [&](const auto n) {
       return point_states<decltype(n)::value>(mapping,
                                               dof_handler,
@@ -141,7 +141,7 @@ namespace regolith::postprocess
                                               points,
                                               cache);
     };
-    constexpr unsigned int nb = physics::n_distortion_components(dim) + 5;
+    constexpr unsigned int           nb = physics::n_history_components(dim);
     std::vector<std::vector<double>> values;
     switch (n_materials == 0 ? dim + 2 : layout.n_components())
       {

@@ -13,11 +13,13 @@ namespace regolith::postprocess
                                       const std::vector<std::string> &materials,
                                       const bool                      strength,
                                       const bool boundary_fluxes,
-                                      const std::vector<std::string> &extra)
+                                      const std::vector<std::string>  &extra,
+                                      const std::vector<unsigned int> &ids)
     : n_materials(materials.size())
     , strength(strength)
     , n_extra(extra.size())
     , fluxes(boundary_fluxes)
+    , flux_ids(ids)
     , file_name(file_name)
   {
     if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
@@ -60,6 +62,12 @@ namespace regolith::postprocess
                "boundary_flux_energy";
         for (const auto &name : materials)
           out << ",boundary_flux_mass_" << name;
+        // Per boundary id; a far-field boundary's momentum without the far
+        // field's pressure force (dg::DGOperatorBase::take_boundary_fluxes()).
+        for (const unsigned int id : flux_ids)
+          for (const char *c :
+               {"mass", "momentum_x", "momentum_y", "momentum_z", "energy"})
+            out << ",boundary" << id << "_flux_" << c;
       }
     for (const auto &name : extra)
       out << ',' << name;
@@ -88,7 +96,7 @@ namespace regolith::postprocess
     // Layout of physics::MultiMaterialLayout: partial densities, energies,
     // volume fractions after the dim + 2 mixture components.
     // With strength, then per material its history (physics::
-    // MultiMaterialLayout): B'e, then eps_p, phi, B, G, D.
+    // MultiMaterialLayout): B'e, then eps_p, phi, B, G, D, eps_c.
     const unsigned int fluid = dim + 2 + 3 * n_materials;
     if (s.component_integrals.size() >= fluid)
       for (unsigned int m = 0; m < n_materials; ++m)
@@ -100,7 +108,8 @@ namespace regolith::postprocess
           (s.component_integrals.size() - fluid) / n_materials;
         for (unsigned int m = 0; m < n_materials; ++m)
           {
-            const unsigned int eps = fluid + (m + 1) * n_history - 5;
+            // eps_p follows B'e: the sixth component from the end.
+            const unsigned int eps = fluid + (m + 1) * n_history - 6;
             out << ',' << s.component_integrals[eps] << ','
                 << s.component_integrals[eps + 4] << ','
                 << (m < s.compacted_volume.size() ? s.compacted_volume[m] : 0.)
@@ -124,6 +133,16 @@ namespace regolith::postprocess
         out << ',' << flux(dim + 1);
         for (unsigned int m = 0; m < n_materials; ++m)
           out << ',' << flux(dim + 2 + m);
+        const unsigned int n_components =
+          boundary_fluxes.size() / (1 + flux_ids.size());
+        for (unsigned int i = 0; i < flux_ids.size(); ++i)
+          {
+            const unsigned int first = n_components * (1 + i);
+            out << ',' << flux(first);
+            for (unsigned int d = 0; d < 3; ++d)
+              out << ',' << (d < dim ? flux(first + 1 + d) : 0.);
+            out << ',' << flux(first + dim + 1);
+          }
       }
     for (unsigned int i = 0; i < n_extra; ++i)
       out << ',' << (i < extra.size() ? extra[i] : 0.);

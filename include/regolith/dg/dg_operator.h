@@ -232,10 +232,19 @@ namespace regolith::dg
     virtual void
     weight_boundary_fluxes(double weight) const = 0;
 
-    /// The weighted boundary fluxes since the last call, one per solution
-    /// component, summed over the ranks; then reset to zero.
+    /// The weighted boundary fluxes since the last call, summed over the
+    /// ranks; then reset to zero. First one per solution component over the
+    /// whole boundary, then the same per boundary id of boundary_ids(), where
+    /// an outflow (far-field) boundary's momentum flux is taken less the far
+    /// field's pressure force, so that it is the impulse the disturbance
+    /// carried out (the whole boundary's far-field forces cancel, there they
+    /// do not).
     virtual std::vector<double>
     take_boundary_fluxes() const = 0;
+
+    /// The boundary ids of the mesh, in the order of take_boundary_fluxes().
+    virtual const std::vector<dealii::types::boundary_id> &
+    boundary_ids() const = 0;
 
     virtual const MatrixFreeType &
     get_matrix_free() const = 0;

@@ -244,6 +244,12 @@ namespace regolith::dg
     std::vector<double>
     take_boundary_fluxes() const override;
 
+    const std::vector<dealii::types::boundary_id> &
+    boundary_ids() const override
+    {
+      return flux_boundary_ids;
+    }
+
     const MatrixFreeType &
     get_matrix_free() const override
     {
@@ -427,8 +433,12 @@ namespace regolith::dg
     /// Total energy relax() removed on this rank (energy ceilings).
     mutable double removed_energy = 0.;
     /// Boundary integral of the outward flux per component on this rank:
-    /// of the last rate evaluation, and weighted over the step so far.
+    /// of the last rate evaluation, and weighted over the step so far; the
+    /// whole boundary's, then per boundary id (flux_boundary_ids, slot
+    /// flux_slot[id] + 1; outflow ones less the far-field pressure force).
     mutable std::vector<double> rate_boundary_flux, step_boundary_flux;
+    std::vector<dealii::types::boundary_id> flux_boundary_ids;
+    std::vector<unsigned int>               flux_slot;
 
     void
     setup_limiter();
@@ -591,8 +601,22 @@ namespace regolith::dg
     system.reserve(std::max(n_q_max, n_p));
     boundary_value.reinit(n_components);
     inverse_weights.resize(dealii::Utilities::pow(k + 1, dim));
-    rate_boundary_flux.assign(n_components, 0.);
-    step_boundary_flux.assign(n_components, 0.);
+    // (In 1D a refined mesh lists the interior vertices' id too.)
+    flux_boundary_ids.clear();
+    for (const auto id :
+         matrix_free.get_dof_handler().get_triangulation().get_boundary_ids())
+      if (id != dealii::numbers::internal_face_boundary_id)
+        flux_boundary_ids.push_back(id);
+    flux_slot.clear();
+    for (unsigned int i = 0; i < flux_boundary_ids.size(); ++i)
+      {
+        if (flux_boundary_ids[i] >= flux_slot.size())
+          flux_slot.resize(flux_boundary_ids[i] + 1, 0);
+        flux_slot[flux_boundary_ids[i]] = i;
+      }
+    rate_boundary_flux.assign(n_components * (1 + flux_boundary_ids.size()),
+                              0.);
+    step_boundary_flux.assign(rate_boundary_flux.size(), 0.);
     setup_far_field();
     setup_limiter();
     setup_density_bounds();
@@ -1029,7 +1053,8 @@ namespace regolith::dg
       p_p.data(),
       c_p.data());
     system.raise_to_wave_speed_bound(n_q, thermo_p, p_p.data(), c_p.data());
-    StateTensor outflow;
+    StateTensor                    outflow;
+    dealii::Tensor<1, dim, Number> far_force;
     for (unsigned int q = 0; q < n_q; ++q)
       submit_face_flux(
         [&](const unsigned int point,
@@ -1037,15 +1062,29 @@ namespace regolith::dg
             const StateTensor &g) {
           const Number r = radius(phi, point);
           outflow += f * (r * phi.JxW(point));
+          if (type == BoundaryType::outflow)
+            far_force += phi.get_normal_vector(point) *
+                         (far_p[far_field + point] * r * phi.JxW(point));
           submit(point, f * r, g * r);
         },
         q,
         phi.get_value(q),
         values_p[q],
         phi.get_normal_vector(q));
+    // The whole boundary's, then this id's (without the far field's
+    // pressure force).
+    double *by_id =
+      rate_boundary_flux.data() +
+      n_components * (1 + (id < flux_slot.size() ? flux_slot[id] : 0));
     for (unsigned int c = 0; c < n_components; ++c)
       for (unsigned int v = 0; v < n_lanes; ++v)
-        rate_boundary_flux[c] += outflow[c][v];
+        {
+          rate_boundary_flux[c] += outflow[c][v];
+          by_id[c] += outflow[c][v];
+        }
+    for (unsigned int d = 0; d < dim; ++d)
+      for (unsigned int v = 0; v < n_lanes; ++v)
+        by_id[State::first_momentum + d] -= far_force[d][v];
   }
 
 
@@ -1446,7 +1485,7 @@ namespace regolith::dg
   {
     // r-z: the fluxes per radian, times 2 pi for the body.
     const double w = axisymmetric ? 2. * dealii::numbers::PI * weight : weight;
-    for (unsigned int c = 0; c < n_components; ++c)
+    for (unsigned int c = 0; c < rate_boundary_flux.size(); ++c)
       step_boundary_flux[c] += w * rate_boundary_flux[c];
   }
 
@@ -1456,7 +1495,7 @@ namespace regolith::dg
   std::vector<double>
   DGOperator<dim, k, System>::take_boundary_fluxes() const
   {
-    std::vector<double> total(n_components);
+    std::vector<double> total(step_boundary_flux.size());
     dealii::Utilities::MPI::sum(
       dealii::ArrayView<const double>(step_boundary_flux),
       matrix_free.get_dof_handler().get_communicator(),

@@ -88,7 +88,21 @@ namespace regolith::eos
                              const double E,
                              double      &P,
                              double      &P_rho,
-                             double      &P_E) const;
+                             double      &P_E) const
+    {
+      pressure_and_derivatives(rho, E, P, P_rho, P_E, true);
+    }
+
+    /**
+     * Width in eta below 1 over which the sound speed of the granular form
+     * (Tension cutoff start = zero = 1) goes from the uncut one (the
+     * compressed side's at eta = 1) to the cut one: the cold terms vanish
+     * at eta < 1 at once, and without the blend c would jump (by the floor
+     * factor 1/f_c) at the density of a resting aggregate, so that the
+     * last bit of rho decides the wave speed of the whole surface (the
+     * 1 vs 2 ranks difference of the impact runs, doc/materials.md).
+     */
+    static constexpr double granular_sound_speed_blend = 0.01;
 
     /// Region (1–4) of a state, for tests and diagnostics.
     unsigned int
@@ -166,6 +180,16 @@ namespace regolith::eos
     double reference_temperature      = 300.;   ///< K at E = 0, rho = rho0
 
   private:
+    /// With @p limited false: without the tension cutoff and the pressure
+    /// floor (the form the granular sound speed is blended towards).
+    void
+    pressure_and_derivatives(const double rho,
+                             const double E,
+                             double      &P,
+                             double      &P_rho,
+                             double      &P_E,
+                             bool         limited) const;
+
     void
     evaluate_point(const double rho, const double E, double &P, double &c) const
     {
@@ -173,8 +197,21 @@ namespace regolith::eos
       pressure_and_derivatives(rho, E, P, P_rho, P_E);
       const double c2_floor =
         sound_speed_floor_fraction * sound_speed_floor_fraction * A / rho0;
-      const double c2 = P_rho + P / (rho * rho) * P_E;
-      c               = std::sqrt(std::max(c2, c2_floor));
+      double       c2  = P_rho + P / (rho * rho) * P_E;
+      const double eta = rho / rho0;
+      if (tension_cutoff_zero >= 1. && eta < 1. &&
+          eta > 1. - granular_sound_speed_blend)
+        {
+          // Blend towards the uncut c^2, continuous at eta = 1.
+          double       P_u, P_rho_u, P_E_u;
+          const double s = (eta - (1. - granular_sound_speed_blend)) /
+                           granular_sound_speed_blend;
+          pressure_and_derivatives(rho, E, P_u, P_rho_u, P_E_u, false);
+          const double c2_uncut = P_rho_u + P_u / (rho * rho) * P_E_u;
+          c2                    = std::max(c2, c2_floor) +
+               s * (std::max(c2_uncut, c2_floor) - std::max(c2, c2_floor));
+        }
+      c = std::sqrt(std::max(c2, c2_floor));
     }
 
     double

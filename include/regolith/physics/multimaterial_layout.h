@@ -432,6 +432,14 @@ namespace regolith::physics
     return dim == 1 ? 3 : (dim == 2 ? 4 : 6);
   }
 
+  /// Number of history components per material with strength in dimension
+  /// @p dim (MultiMaterialLayout): B'e, then eps_p, phi, B, G, D, eps_c.
+  constexpr unsigned int
+  n_history_components(const int dim)
+  {
+    return n_distortion_components(dim) + 6;
+  }
+
   /// Row and column of distortion component @p j (xx, yy, zz, xy, xz, yz).
   constexpr unsigned int
   distortion_row(const unsigned int j)
@@ -509,8 +517,10 @@ namespace regolith::physics
    * (n_distortion_components()), then a_k rho_k times: eps_p (equivalent
    * plastic strain), phi (porosity; 0 unless porous), B (breakage; 0 unless
    * the breakage model), G (the shear modulus at the point as the model
-   * last set it; 0 for a fluid) and D (the energy dissipated per mass:
-   * plastic work, compaction, breakage).
+   * last set it; 0 for a fluid), D (the energy dissipated per mass:
+   * plastic work, compaction, breakage) and eps_c (the accumulated
+   * compaction strain, the integral of -dphi/(1 - phi), which with eps_p
+   * decides the onset of breakage, paper eq. 10a and Table 2's eps_vc).
    */
   struct MultiMaterialLayout
   {
@@ -520,7 +530,7 @@ namespace regolith::physics
     unsigned int
     n_history() const
     {
-      return strength ? n_distortion_components(dim) + 5 : 0;
+      return strength ? n_history_components(dim) : 0;
     }
     /// a_k rho_k B'e_j of material m (j < n_distortion_components(dim)).
     unsigned int
@@ -552,6 +562,11 @@ namespace regolith::physics
     dissipation(const unsigned int m) const
     {
       return distortion(m, n_distortion_components(dim) + 4);
+    }
+    unsigned int
+    compaction_strain(const unsigned int m) const
+    {
+      return distortion(m, n_distortion_components(dim) + 5);
     }
 
     unsigned int

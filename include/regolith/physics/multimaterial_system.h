@@ -70,8 +70,9 @@ namespace regolith::physics
       strength_ ? n_distortion_components(dim) : 0;
     /// Components per material after the volume fractions: B'e, eps_p,
     /// phi, B, G, D (each times a_k rho_k; physics::MultiMaterialLayout).
-    static constexpr unsigned int n_history = strength_ ? n_distortion + 5 : 0;
-    using State                             = ConservedState<dim>;
+    static constexpr unsigned int n_history =
+      strength_ ? n_history_components(dim) : 0;
+    using State                                         = ConservedState<dim>;
     static constexpr unsigned int first_partial_density = dim + 2;
     static constexpr unsigned int first_partial_energy =
       first_partial_density + n_materials;
@@ -165,11 +166,13 @@ namespace regolith::physics
         for (unsigned int m = 0; m < n_materials; ++m)
           names.push_back(prefix + materials.names[m]);
       static const char *const axes[6] = {"xx", "yy", "zz", "xy", "xz", "yz"};
-      static const char *const history_names[5] = {"partial_plastic_strain_",
-                                                   "partial_porosity_",
-                                                   "partial_breakage_",
-                                                   "partial_shear_modulus_",
-                                                   "partial_dissipation_"};
+      static const char *const history_names[6] = {
+        "partial_plastic_strain_",
+        "partial_porosity_",
+        "partial_breakage_",
+        "partial_shear_modulus_",
+        "partial_dissipation_",
+        "partial_compaction_strain_"};
       for (unsigned int m = 0; m < n_materials; ++m)
         for (unsigned int j = 0; j < n_history; ++j)
           names.push_back(

@@ -40,7 +40,13 @@ namespace regolith::postprocess
    *   equals beta once the impactor has given up its momentum;
    * - shock_pressure, shock_depth: the target's largest pressure within the
    *   axis band below z0 and its depth (the shock's decay along the axis,
-   *   read as a curve of the two columns).
+   *   read as a curve of the two columns);
+   * - target_momentum_out, ejecta_momentum_out: the -z momentum that left
+   *   through the Target boundaries and the +z momentum through the Ejecta
+   *   boundaries (time integrals of the boundary fluxes, the far field's
+   *   pressure force removed), and beta_total, beta_ejecta_total: beta and
+   *   beta_ejecta with them, the momentum transfer of a half-space larger
+   *   than the domain.
    * Evaluated at the k + 1 Gauss points of every cell.
    */
   template <int dim>
@@ -66,20 +72,33 @@ namespace regolith::postprocess
     std::vector<std::string>
     column_names() const;
 
+    /// Stops with an input error if a Target or Ejecta boundary is not one
+    /// of the mesh's @p mesh_ids.
+    void
+    check_boundaries(
+      const std::vector<dealii::types::boundary_id> &mesh_ids) const;
+
     /// The columns for @p solution; @p initial_momentum is the initial
-    /// momentum along -z (beta's denominator).
+    /// momentum along -z (beta's denominator); @p boundary_fluxes the time
+    /// integrals of the boundary fluxes so far, the whole boundary's and
+    /// then those of @p boundary_ids (dg::DGOperatorBase::
+    /// take_boundary_fluxes()).
     std::vector<double>
-    compute(const dealii::Mapping<dim>    &mapping,
-            const dealii::DoFHandler<dim> &dof_handler,
-            const dg::VectorType          &solution,
-            double                         initial_momentum) const;
+    compute(const dealii::Mapping<dim>                    &mapping,
+            const dealii::DoFHandler<dim>                 &dof_handler,
+            const dg::VectorType                          &solution,
+            double                                         initial_momentum,
+            const std::vector<double>                     &boundary_fluxes,
+            const std::vector<dealii::types::boundary_id> &boundary_ids) const;
 
   private:
-    bool        enable       = false;
-    bool        axisymmetric = false;
-    std::string target;
-    double      surface = 0., threshold = 0.01;
-    double      escape_speed = 0.2, band = 0.25;
+    bool                                    enable       = false;
+    bool                                    axisymmetric = false;
+    std::string                             target;
+    double                                  surface = 0., threshold = 0.01;
+    double                                  escape_speed = 0.2, band = 0.25;
+    std::vector<dealii::types::boundary_id> target_boundaries,
+      ejecta_boundaries;
     std::shared_ptr<const physics::MaterialList> materials;
     std::shared_ptr<const eos::EquationOfState>  eos;
   };

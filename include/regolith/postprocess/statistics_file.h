@@ -28,20 +28,23 @@ namespace regolith::postprocess
     /// @p resume_size bytes (the rows up to a checkpoint) and appends.
     /// With @p materials (a multi-material run), each material's mass and
     /// volume follow the common columns.
-    StatisticsFile(const std::string              &file_name,
-                   MPI_Comm                        comm,
-                   std::uintmax_t                  resume_size     = 0,
-                   const std::vector<std::string> &materials       = {},
-                   bool                            strength        = false,
-                   bool                            boundary_fluxes = false,
-                   const std::vector<std::string> &extra_columns   = {});
+    StatisticsFile(const std::string               &file_name,
+                   MPI_Comm                         comm,
+                   std::uintmax_t                   resume_size     = 0,
+                   const std::vector<std::string>  &materials       = {},
+                   bool                             strength        = false,
+                   bool                             boundary_fluxes = false,
+                   const std::vector<std::string>  &extra_columns   = {},
+                   const std::vector<unsigned int> &boundary_ids    = {});
 
     /// One row; @p removed_energy: the energy taken at the energy ceilings
     /// so far (multi-material runs: column removed_energy);
     /// @p boundary_fluxes: the time integral of the outward boundary flux
     /// per solution component so far (DG runs: columns boundary_flux_*), so
     /// that energy + removed_energy + boundary_flux_energy stays at the
-    /// initial energy, and likewise mass and momentum.
+    /// initial energy, and likewise mass and momentum; then the same per
+    /// boundary id of the constructor's @p boundary_ids (columns
+    /// boundary<id>_flux_*; dg::DGOperatorBase::take_boundary_fluxes()).
     void
     write(unsigned int                      step,
           double                            time,
@@ -63,8 +66,9 @@ namespace regolith::postprocess
     /// Columns after the boundary fluxes (e.g. ImpactDiagnostics).
     unsigned int n_extra = 0;
     /// DG runs (the FV driver has no boundary fluxes to report).
-    bool          fluxes = false;
-    std::string   file_name;
-    std::ofstream out;
+    bool                      fluxes = false;
+    std::vector<unsigned int> flux_ids;
+    std::string               file_name;
+    std::ofstream             out;
   };
 } // namespace regolith::postprocess
