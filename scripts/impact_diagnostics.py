@@ -8,9 +8,13 @@ as RUN_DIR/impact_diagnostics.csv and printed:
 - compaction front: the deepest point below the original surface z0 and the
   largest radius where the regolith (volume fraction > 1/2) has lost more
   than 0.01 of porosity (phi0 - phi > 0.01);
-- crater: the depth on the axis (r < 0.25 m) and the largest radius of the
-  region below z0 where the regolith fraction is below 1/2 (the cavity the
-  impactor opened, steel and gas);
+- crater: the cavity the impactor opened (regolith fraction below 1/2:
+  steel, gas), found as the solver's postprocessor finds it (doc/impact.md):
+  the regolith fraction averaged over square (r, depth) bins of BIN m
+  (default 0.25; here each output triangle counts in the bin of its
+  centroid), the bins below 1/2 connected to the axis bin at the surface,
+  the depth and radius as the cavity shares summed down the axis column
+  and out along its rows;
 - the target's momentum in the impact direction (-z) without the escaping
   ejecta, sum over the cells of
   the regolith's partial density times the velocity, weighted by 2 pi r,
@@ -22,7 +26,7 @@ Interim: computed from the outputs (linear interpolation on the VTU's
 triangles), not yet a statistics.csv postprocessor of the solver.
 
   /usr/bin/python3 scripts/impact_diagnostics.py RUN_DIR PHI0 \
-      [IMPACTOR_MASS=10000] [SPEED=5000] [ESCAPE_SPEED=0.2] [Z0=0]
+      [IMPACTOR_MASS=10000] [SPEED=5000] [ESCAPE_SPEED=0.2] [Z0=0] [BIN=0.25]
 """
 import glob
 import os
@@ -34,7 +38,49 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from vtu_fields import read_step  # noqa: E402
 
 
-def diagnostics(directory, step, phi0, m_imp, speed, v_escape, z0):
+def crater(r, depth, area, fraction, h):
+    """Depth and radius of the cavity connected to the axis bin at the
+    surface (fraction < 1/2 in bins of size h; the solver's
+    postprocess::ImpactDiagnostics)."""
+    below = depth >= 0.0
+    n_r = max(1, int(np.ceil(r[below].max() / h))) if below.any() else 1
+    n_d = max(1, int(np.ceil(depth[below].max() / h))) if below.any() else 1
+    i = np.minimum((r[below] / h).astype(int), n_r - 1)
+    j = np.minimum((depth[below] / h).astype(int), n_d - 1)
+    a = np.zeros((n_d, n_r))
+    w = np.zeros((n_d, n_r))
+    np.add.at(a, (j, i), area[below] * fraction[below])
+    np.add.at(w, (j, i), area[below])
+    f = np.where(w > 0.0, a / np.where(w > 0.0, w, 1.0), 1.0)
+    inside = np.zeros_like(f, dtype=bool)
+    if f[0, 0] < 0.5:
+        inside[0, 0] = True
+        front = [(0, 0)]
+        while front:
+            jj, ii = front.pop()
+            for b, c in ((jj - 1, ii), (jj + 1, ii), (jj, ii - 1),
+                         (jj, ii + 1)):
+                if 0 <= b < n_d and 0 <= c < n_r and not inside[b, c] \
+                        and f[b, c] < 0.5:
+                    inside[b, c] = True
+                    front.append((b, c))
+    depth_c, radius_c = 0.0, 0.0
+    jj = 0
+    while jj < n_d and inside[jj, 0]:
+        depth_c += (1.0 - f[jj, 0]) * h
+        if jj + 1 < n_d and not inside[jj + 1, 0]:
+            depth_c += (1.0 - f[jj + 1, 0]) * h
+        width = 0.0
+        for ii in range(n_r):
+            width += (1.0 - f[jj, ii]) * h
+            if not inside[jj, ii]:
+                break
+        radius_c = max(radius_c, width)
+        jj += 1
+    return depth_c, radius_c
+
+
+def diagnostics(directory, step, phi0, m_imp, speed, v_escape, z0, h):
     tri, f, time = read_step(directory, step)
     t = tri.triangles
     x, z = tri.x[t], tri.y[t]
@@ -53,10 +99,8 @@ def diagnostics(directory, step, phi0, m_imp, speed, v_escape, z0):
     compacted = inside & (phi0 - mean("porosity_regolith") > 0.01)
     depth = z0 - z_c[compacted].min() if compacted.any() else 0.0
     radius = np.abs(r_c[compacted]).max() if compacted.any() else 0.0
-    cavity = (~inside) & (z_c < z0)
-    on_axis = cavity & (np.abs(r_c) < 0.25)
-    crater_depth = z0 - z_c[on_axis].min() if on_axis.any() else 0.0
-    crater_radius = np.abs(r_c[cavity]).max() if cavity.any() else 0.0
+    crater_depth, crater_radius = crater(np.abs(r_c), z0 - z_c, area,
+                                         regolith, h)
     partial = regolith * mean("density_regolith")
     velocity = f["velocity"][t].mean(axis=1)
     u_r, u_z = velocity[:, 0], velocity[:, 1]
@@ -76,14 +120,14 @@ def main():
         sys.exit(__doc__)
     directory, phi0 = sys.argv[1], float(sys.argv[2])
     extra = [float(a) for a in sys.argv[3:]]
-    m_imp, speed, v_escape, z0 = (extra + [10000.0, 5000.0, 0.2, 0.0][
-        len(extra):])[:4]
+    m_imp, speed, v_escape, z0, h = (extra + [10000.0, 5000.0, 0.2, 0.0, 0.25][
+        len(extra):])[:5]
     steps = sorted(int(os.path.basename(p)[9:13]) for p in
                    glob.glob(os.path.join(directory, "solution_*.0.vtu")))
     header = ("time,compaction_depth,compaction_radius,crater_depth,"
               "crater_radius,target_momentum_down,beta,escaping_mass,"
               "beta_ejecta")
-    rows = [diagnostics(directory, s, phi0, m_imp, speed, v_escape, z0)
+    rows = [diagnostics(directory, s, phi0, m_imp, speed, v_escape, z0, h)
             for s in steps]
     out = os.path.join(directory, "impact_diagnostics.csv")
     with open(out, "w") as f:

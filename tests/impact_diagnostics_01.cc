@@ -8,7 +8,11 @@
 // - a target (Tillotson CI/CM, 1260 kg/m^3) filling z < 0 except a
 //   hemispherical cavity of radius 0.5 m around the origin (gas), moving
 //   down at 1 m/s; a target blob (r < 0.5, 0.5 < z < 1) moving up at 1 m/s;
-// - crater depth and radius: within one cell (0.125 m) of the cavity's 0.5;
+//   a buried gas pocket (the square 1.25 < r < 1.5, -1.75 < z < -1.5, on cell
+//   faces);
+// - crater depth and radius, the cavity connected to the impact point in
+//   0.125 m bins: within 0.03 m of the cavity's 0.5 (the bins' cavity
+//   shares resolve the interface within a bin); the pocket is not crater;
 // - escaping mass: the blob's, 1260 pi 0.5^2 0.5 = 494.8 kg, within 1e-6;
 // - target momentum along -z without the escaping ejecta: the lower
 //   target's mass, mass_target - the blob's (statistics.csv's own target
@@ -61,6 +65,7 @@ subsection Output
 end
 subsection Impact diagnostics
   set Target = target
+  set Crater bin size = 0.125
 end
 subsection Multi-material
   set Number of materials = 2
@@ -75,7 +80,8 @@ subsection Multi-material
     multimaterial_test::material_section(
       2,
       "target",
-      "max(min(-y, sqrt(x^2 + y^2) - 0.5), "
+      "max(min(min(-y, sqrt(x^2 + y^2) - 0.5), "
+      "max(abs(x - 1.375), abs(y + 1.625)) - 0.125), "
       "min(min(y - 0.5, 1 - y), 0.5 - x))",
       "set Model = Tillotson\nsubsection Tillotson\n"
       "  set Parameter set = CI/CM chondrite\n"
@@ -93,12 +99,12 @@ subsection Multi-material
   const auto   near  = [](const double a, const double b, const double tol) {
     return std::abs(a - b) <= tol ? "yes" : "no";
   };
-  std::printf("crater depth %.4f, within a cell of 0.5: %s\n",
+  std::printf("crater depth %.4f, 0.5 within 0.03: %s\n",
               rows.get("crater_depth", 0),
-              near(rows.get("crater_depth", 0), 0.5, 0.125));
-  std::printf("crater radius %.4f, within a cell of 0.5: %s\n",
+              near(rows.get("crater_depth", 0), 0.5, 0.03));
+  std::printf("crater radius %.4f, 0.5 within 0.03 (pocket not crater): %s\n",
               rows.get("crater_radius", 0),
-              near(rows.get("crater_radius", 0), 0.5, 0.125));
+              near(rows.get("crater_radius", 0), 0.5, 0.03));
   std::printf("escaping mass %.2f kg, the blob's %.2f within 1e-6: %s\n",
               rows.get("escaping_mass", 0),
               blob,

@@ -17,6 +17,141 @@
 
 namespace regolith::postprocess
 {
+  namespace
+  {
+    /**
+     * The target's volume fraction averaged over square (r, depth) bins
+     * below the surface, and the crater found in them: the bins with
+     * fraction < 1/2 connected (through their edges) to the axis bin at
+     * the surface, the cavity the impactor opened. Cavities elsewhere
+     * (a gas pocket, mixing at the free surface far out) are not the
+     * crater. Each Gauss point stands for a sub-box of its cell and adds
+     * its fraction to the bins the sub-box overlaps, weighted by the
+     * overlap, so that the bins see the solution at the points' resolution.
+     */
+    class CraterBins
+    {
+    public:
+      CraterBins(double size, const double r_max, const double depth_max)
+      {
+        // At most 4e6 bins: a bin size far below the mesh's is coarsened.
+        const double limit = 4e6;
+        if (r_max * depth_max / (size * size) > limit)
+          size = std::sqrt(r_max * depth_max / limit);
+        h   = size;
+        n_r = std::max(1, static_cast<int>(std::ceil(r_max / h - 1e-9)));
+        n_d = std::max(1, static_cast<int>(std::ceil(depth_max / h - 1e-9)));
+        sums.assign(2 * n_r * n_d, 0.);
+      }
+
+      /// Adds @p fraction over [r0, r1] x [d0, d1] (0 <= r0 < r1).
+      void
+      add(const double r0,
+          const double r1,
+          const double d0,
+          const double d1,
+          const double fraction)
+      {
+        const auto range = [this](const double a, const double b, int n) {
+          const auto bin = [&](const double y) {
+            return static_cast<int>(std::clamp(std::floor(y / h), 0., n - 1.));
+          };
+          return std::make_pair(bin(a), bin(b));
+        };
+        const auto [i0, i1] = range(r0, r1, n_r);
+        const auto [j0, j1] = range(std::max(d0, 0.), d1, n_d);
+        for (int j = j0; j <= j1; ++j)
+          for (int i = i0; i <= i1; ++i)
+            {
+              const double overlap =
+                std::max(0., std::min(r1, (i + 1) * h) - std::max(r0, i * h)) *
+                std::max(0., std::min(d1, (j + 1) * h) - std::max(d0, j * h));
+              sums[2 * (j * n_r + i)] += overlap * fraction;
+              sums[2 * (j * n_r + i) + 1] += overlap;
+            }
+      }
+
+      void
+      sum(const MPI_Comm comm)
+      {
+        dealii::Utilities::MPI::sum(dealii::ArrayView<const double>(sums),
+                                    comm,
+                                    dealii::ArrayView<double>(sums));
+      }
+
+      /**
+       * The crater's depth and radius: along the axis column and along
+       * the rows whose axis bin is in the crater, the cavity share
+       * (1 - fraction) h summed from the axis (surface) out to the first
+       * bin not in it, that bin's share included: a volume-of-fluid
+       * estimate that resolves the interface within a bin.
+       */
+      std::pair<double, double>
+      crater() const
+      {
+        std::vector<char> in(n_r * n_d, 0);
+        if (cavity(0, 0))
+          {
+            std::vector<int> front = {0};
+            in[0]                  = 1;
+            while (!front.empty())
+              {
+                const int k = front.back();
+                front.pop_back();
+                const int i = k % n_r, j = k / n_r;
+                const int neighbours[4][2] = {{i - 1, j},
+                                              {i + 1, j},
+                                              {i, j - 1},
+                                              {i, j + 1}};
+                for (const auto &[a, b] : neighbours)
+                  if (a >= 0 && a < n_r && b >= 0 && b < n_d &&
+                      !in[b * n_r + a] && cavity(a, b))
+                    {
+                      in[b * n_r + a] = 1;
+                      front.push_back(b * n_r + a);
+                    }
+              }
+          }
+        double depth = 0., radius = 0.;
+        for (int j = 0; j < n_d && in[j * n_r]; ++j)
+          {
+            depth += (1. - fraction(0, j)) * h;
+            if (j + 1 == n_d || !in[(j + 1) * n_r])
+              depth += j + 1 < n_d ? (1. - fraction(0, j + 1)) * h : 0.;
+            double width = 0.;
+            for (int i = 0; i < n_r; ++i)
+              {
+                width += (1. - fraction(i, j)) * h;
+                if (!in[j * n_r + i])
+                  break;
+              }
+            radius = std::max(radius, width);
+          }
+        return {depth, radius};
+      }
+
+    private:
+      double
+      fraction(const int i, const int j) const
+      {
+        const double w = sums[2 * (j * n_r + i) + 1];
+        // A bin the mesh does not cover is solid ground.
+        return w > 0. ? sums[2 * (j * n_r + i)] / w : 1.;
+      }
+
+      bool
+      cavity(const int i, const int j) const
+      {
+        return fraction(i, j) < 0.5;
+      }
+
+      double              h   = 1.;
+      int                 n_r = 1, n_d = 1;
+      std::vector<double> sums; // per bin: sum of overlap * fraction, overlap
+    };
+  } // namespace
+
+
   template <int dim>
   void
   ImpactDiagnostics<dim>::declare_parameters(dealii::ParameterHandler &prm)
@@ -52,7 +187,14 @@ namespace regolith::postprocess
                       "0.25",
                       Patterns::Double(0.),
                       "Half width around the axis x = 0 within which the "
-                      "crater depth is measured, m, > 0.");
+                      "shock pressure is measured, m, > 0; the crater's "
+                      "depth is measured in the bin column at the axis.");
+    prm.declare_entry("Crater bin size",
+                      "0.25",
+                      Patterns::Double(0.),
+                      "Size of the (r, depth) bins below the surface in "
+                      "which the crater (the cavity connected to the impact "
+                      "point) is found, m, > 0; about the finest cell.");
     prm.declare_entry("Target boundaries",
                       "",
                       Patterns::List(Patterns::Integer(0)),
@@ -86,6 +228,7 @@ namespace regolith::postprocess
     threshold      = prm.get_double("Compaction threshold");
     escape_speed   = prm.get_double("Escape speed");
     band           = prm.get_double("Axis band");
+    bin_size       = prm.get_double("Crater bin size");
     const auto ids = [&](const std::string &name) {
       std::vector<dealii::types::boundary_id> list;
       for (const auto &word :
@@ -110,6 +253,9 @@ namespace regolith::postprocess
                 "Impact diagnostics/Compaction threshold",
                 "must be in (0, 1)");
     check_input(band > 0., "Impact diagnostics/Axis band", "must be > 0");
+    check_input(bin_size > 0.,
+                "Impact diagnostics/Crater bin size",
+                "must be > 0");
     materials = std::make_shared<physics::MaterialList>(list);
     eos       = equation_of_state;
   }
@@ -159,6 +305,52 @@ namespace regolith::postprocess
                     std::to_string(id) + " is not a boundary id of the mesh (" +
                       known + ")");
   }
+
+
+  namespace
+  {
+    /// Adds the sub-box of @p box around the Gauss point @p x (its
+    /// sub-interval per direction) to @p bins: in 2D (r, z) directly, in
+    /// 3D where the sub-box meets the plane y = 0, with r = |x| (a sub-box
+    /// across x = 0 folds onto r >= 0), in 1D as one column.
+    template <int dim, typename SubInterval>
+    void
+    add_to_bins(CraterBins                     &bins,
+                const dealii::BoundingBox<dim> &box,
+                const dealii::Point<dim>       &x,
+                const double                    fraction,
+                const double                    surface,
+                const SubInterval              &sub_interval)
+    {
+      const auto &[lower, upper] = box.get_boundary_points();
+      const auto [z0, z1] =
+        sub_interval(lower[dim - 1], upper[dim - 1], x[dim - 1]);
+      if (dim == 3)
+        {
+          const auto [y0, y1] = sub_interval(lower[1], upper[1], x[1]);
+          if (y0 > 0. || y1 < 0.)
+            return;
+        }
+      const auto deposit = [&](const double r0, const double r1) {
+        bins.add(r0, r1, surface - z1, surface - z0, fraction);
+      };
+      if (dim == 1)
+        deposit(0., std::numeric_limits<double>::max());
+      else
+        {
+          const auto [x0, x1] = sub_interval(lower[0], upper[0], x[0]);
+          if (x0 >= 0.)
+            deposit(x0, x1);
+          else if (x1 <= 0.)
+            deposit(-x1, -x0);
+          else
+            {
+              deposit(0., -x0);
+              deposit(0., x1);
+            }
+        }
+    }
+  } // namespace
 
 
   template <int dim>
@@ -214,8 +406,37 @@ namespace regolith::postprocess
     // The target's largest pressure on the axis and its depth.
     double shock_pressure = -std::numeric_limits<double>::max(),
            shock_depth    = 0.;
-    // Points below the surface without target: (r, depth).
-    std::vector<std::pair<double, double>> cavity;
+    // The crater's bins span the mesh below the surface: r = |x| (in 3D
+    // in the plane y = 0), depth = z0 - z.
+    const MPI_Comm comm      = dof_handler.get_communicator();
+    double         extent[2] = {0., 0.};
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (const auto v : cell->vertex_indices())
+          {
+            const Point<dim> &x = cell->vertex(v);
+            extent[0] = std::max(extent[0], dim > 1 ? std::abs(x[0]) : 0.);
+            extent[1] = std::max(extent[1], surface - x[dim - 1]);
+          }
+    Utilities::MPI::max(ArrayView<const double>(extent, 2),
+                        comm,
+                        ArrayView<double>(extent, 2));
+    CraterBins bins(bin_size, dim > 1 ? extent[0] : bin_size, extent[1]);
+    // Sub-interval edges of the Gauss points on [0, 1] (cumulative weights).
+    const QGauss<1>     gauss(dof_handler.get_fe().degree + 1);
+    std::vector<double> edges(1, 0.);
+    for (unsigned int i = 0; i < gauss.size(); ++i)
+      edges.push_back(edges.back() + gauss.weight(i));
+    // The sub-interval of [lower, upper] whose Gauss point holds x.
+    const auto sub_interval =
+      [&](const double lower, const double upper, const double x) {
+        const double s = (x - lower) / (upper - lower);
+        unsigned int i = 0;
+        while (i + 2 < edges.size() && s > edges[i + 1])
+          ++i;
+        return std::make_pair(lower + edges[i] * (upper - lower),
+                              lower + edges[i + 1] * (upper - lower));
+      };
     solution.update_ghost_values();
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -224,12 +445,19 @@ namespace regolith::postprocess
           values.get_function_values(solution, inputs.solution_values);
           inputs.evaluation_points = values.get_quadrature_points();
           derived.evaluate_vector_field(inputs, fields);
+          const BoundingBox<dim> box = cell->bounding_box();
           for (unsigned int q = 0; q < n_q; ++q)
             {
               const Point<dim> &x = values.quadrature_point(q);
-              const double      r = std::abs(x[0]);
-              const double      z = x[dim - 1];
-              const double      weight =
+              add_to_bins(bins,
+                          box,
+                          x,
+                          fields[q][i_fraction],
+                          surface,
+                          sub_interval);
+              const double r = std::abs(x[0]);
+              const double z = x[dim - 1];
+              const double weight =
                 values.JxW(q) * (axisymmetric ? 2. * numbers::PI * r : 1.);
               const double fraction = fields[q][i_fraction];
               const double partial  = fraction * fields[q][i_density];
@@ -266,25 +494,10 @@ namespace regolith::postprocess
                       front_radius = std::max(front_radius, r);
                     }
                 }
-              else if (z < surface)
-                cavity.emplace_back(r, surface - z);
             }
         }
-    const MPI_Comm comm = dof_handler.get_communicator();
-    // The crater lies inside the compacted region (porous targets): a point
-    // without target beyond it is not the crater (the open sides' start-up
-    // mixing at the free surface, doc/impact.md).
-    const double reach        = porous ?
-                                  Utilities::MPI::max(front_radius, comm) + band :
-                                  std::numeric_limits<double>::max();
-    double       crater_depth = 0., crater_radius = 0.;
-    for (const auto &[r, depth] : cavity)
-      if (r <= reach)
-        {
-          crater_radius = std::max(crater_radius, r);
-          if (r < band)
-            crater_depth = std::max(crater_depth, depth);
-        }
+    bins.sum(comm);
+    const auto [crater_depth, crater_radius] = bins.crater();
     double maxima[4] = {front_depth, front_radius, crater_depth, crater_radius};
     double sums[3]   = {momentum, escaping, ejecta};
     Utilities::MPI::max(ArrayView<const double>(maxima, 4),

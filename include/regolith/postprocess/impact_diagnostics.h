@@ -25,10 +25,14 @@ namespace regolith::postprocess
    * - compaction_front_depth, compaction_front_radius: the deepest point
    *   (z0 - z) and the largest |x| (r) where the target (volume fraction
    *   > 1/2) has lost more than the threshold of porosity (phi0 - phi);
-   * - crater_depth, crater_radius: the deepest point within one axis band
-   *   (|x| < band) and the largest |x| below z0 where the target fraction is
-   *   below 1/2 (the cavity: impactor, gas, voids), within the compaction
-   *   front's radius (+ band) for a porous target;
+   * - crater_depth, crater_radius: the cavity (target fraction below 1/2:
+   *   impactor, gas, voids) connected to the impact point, found in square
+   *   (r, depth) bins of the Crater bin size below z0 (in 3D in the plane
+   *   y = 0): the bins below 1/2 connected through their edges to the axis
+   *   bin at the surface; the depth sums the bins' cavity shares
+   *   (1 - fraction) h down the axis column, the radius the largest such
+   *   sum out along the column's rows (0 if the axis bin at the surface is
+   *   not cavity: a closed crater);
    * - target_momentum: the momentum in the impact direction of the target
    *   without its escaping ejecta, integral of its partial density times
    *   -u_z (2 pi r weighted in r-z), and beta = target_momentum / the run's
@@ -97,6 +101,7 @@ namespace regolith::postprocess
     std::string                             target;
     double                                  surface = 0., threshold = 0.01;
     double                                  escape_speed = 0.2, band = 0.25;
+    double                                  bin_size = 0.25;
     std::vector<dealii::types::boundary_id> target_boundaries,
       ejecta_boundaries;
     std::shared_ptr<const physics::MaterialList> materials;
