@@ -12,9 +12,10 @@ as RUN_DIR/impact_diagnostics.csv and printed:
   steel, gas), found as the solver's postprocessor finds it (doc/impact.md):
   the regolith fraction averaged over square (r, depth) bins of BIN m
   (default 0.25; here each output triangle counts in the bin of its
-  centroid), the bins below 1/2 connected to the axis bin at the surface,
-  the depth and radius as the cavity shares summed down the axis column
-  and out along its rows;
+  centroid), the bins below 1/2 connected to the topmost such bin on the
+  axis; the depth is the lower end of their run down the axis, the radius
+  their outermost bin, each with the cavity shares of the last bin and
+  the next;
 - the target's momentum in the impact direction (-z) without the escaping
   ejecta, sum over the cells of
   the regolith's partial density times the velocity, weighted by 2 pi r,
@@ -53,30 +54,35 @@ def crater(r, depth, area, fraction, h):
     np.add.at(w, (j, i), area[below])
     f = np.where(w > 0.0, a / np.where(w > 0.0, w, 1.0), 1.0)
     inside = np.zeros_like(f, dtype=bool)
-    if f[0, 0] < 0.5:
-        inside[0, 0] = True
-        front = [(0, 0)]
-        while front:
-            jj, ii = front.pop()
-            for b, c in ((jj - 1, ii), (jj + 1, ii), (jj, ii - 1),
-                         (jj, ii + 1)):
-                if 0 <= b < n_d and 0 <= c < n_r and not inside[b, c] \
-                        and f[b, c] < 0.5:
-                    inside[b, c] = True
-                    front.append((b, c))
-    depth_c, radius_c = 0.0, 0.0
-    jj = 0
-    while jj < n_d and inside[jj, 0]:
-        depth_c += (1.0 - f[jj, 0]) * h
-        if jj + 1 < n_d and not inside[jj + 1, 0]:
-            depth_c += (1.0 - f[jj + 1, 0]) * h
-        width = 0.0
-        for ii in range(n_r):
-            width += (1.0 - f[jj, ii]) * h
-            if not inside[jj, ii]:
-                break
-        radius_c = max(radius_c, width)
-        jj += 1
+    cavity_on_axis = np.nonzero(f[:, 0] < 0.5)[0]
+    if len(cavity_on_axis) == 0:
+        return 0.0, 0.0
+    top = cavity_on_axis[0]
+    inside[top, 0] = True
+    front = [(top, 0)]
+    while front:
+        jj, ii = front.pop()
+        for b, c in ((jj - 1, ii), (jj + 1, ii), (jj, ii - 1), (jj, ii + 1)):
+            if 0 <= b < n_d and 0 <= c < n_r and not inside[b, c] \
+                    and f[b, c] < 0.5:
+                inside[b, c] = True
+                front.append((b, c))
+
+    def extent(values, member, last):
+        e = last + 1.0 - values[last]
+        if last + 1 < len(values) and not member[last + 1]:
+            e += 1.0 - values[last + 1]
+        return e * h
+
+    bottom = top
+    while bottom + 1 < n_d and inside[bottom + 1, 0]:
+        bottom += 1
+    depth_c = extent(f[:, 0], inside[:, 0], bottom)
+    radius_c = 0.0
+    for jj in range(n_d):
+        members = np.nonzero(inside[jj])[0]
+        if len(members):
+            radius_c = max(radius_c, extent(f[jj], inside[jj], members[-1]))
     return depth_c, radius_c
 
 

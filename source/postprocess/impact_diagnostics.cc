@@ -80,63 +80,84 @@ namespace regolith::postprocess
       }
 
       /**
-       * The crater's depth and radius: along the axis column and along
-       * the rows whose axis bin is in the crater, the cavity share
-       * (1 - fraction) h summed from the axis (surface) out to the first
-       * bin not in it, that bin's share included: a volume-of-fluid
-       * estimate that resolves the interface within a bin.
+       * The crater's depth and radius. The crater is the set of cavity bins
+       * connected to the topmost cavity bin of the axis column (a thin lid
+       * of mixed material above it, the impactor's entry smeared over a
+       * cell, does not hide the crater below). Its depth: the lower end of
+       * its contiguous run down the axis column, its radius: the outermost
+       * crater bin of any row; each from the bin's index plus the cavity
+       * shares (1 - fraction) of that bin and of the next one outward (a
+       * volume-of-fluid estimate within a bin).
        */
       std::pair<double, double>
       crater() const
       {
+        int top = 0;
+        while (top < n_d && !cavity(0, top))
+          ++top;
+        if (top == n_d)
+          return {0., 0.};
         std::vector<char> in(n_r * n_d, 0);
-        if (cavity(0, 0))
+        std::vector<int>  front = {top * n_r};
+        in[top * n_r]           = 1;
+        while (!front.empty())
           {
-            std::vector<int> front = {0};
-            in[0]                  = 1;
-            while (!front.empty())
-              {
-                const int k = front.back();
-                front.pop_back();
-                const int i = k % n_r, j = k / n_r;
-                const int neighbours[4][2] = {{i - 1, j},
-                                              {i + 1, j},
-                                              {i, j - 1},
-                                              {i, j + 1}};
-                for (const auto &[a, b] : neighbours)
-                  if (a >= 0 && a < n_r && b >= 0 && b < n_d &&
-                      !in[b * n_r + a] && cavity(a, b))
-                    {
-                      in[b * n_r + a] = 1;
-                      front.push_back(b * n_r + a);
-                    }
-              }
+            const int k = front.back();
+            front.pop_back();
+            const int i = k % n_r, j = k / n_r;
+            const int neighbours[4][2] = {{i - 1, j},
+                                          {i + 1, j},
+                                          {i, j - 1},
+                                          {i, j + 1}};
+            for (const auto &[a, b] : neighbours)
+              if (a >= 0 && a < n_r && b >= 0 && b < n_d && !in[b * n_r + a] &&
+                  cavity(a, b))
+                {
+                  in[b * n_r + a] = 1;
+                  front.push_back(b * n_r + a);
+                }
           }
-        double depth = 0., radius = 0.;
-        for (int j = 0; j < n_d && in[j * n_r]; ++j)
-          {
-            depth += (1. - fraction(0, j)) * h;
-            if (j + 1 == n_d || !in[(j + 1) * n_r])
-              depth += j + 1 < n_d ? (1. - fraction(0, j + 1)) * h : 0.;
-            double width = 0.;
-            for (int i = 0; i < n_r; ++i)
+        // The bin's index, its cavity share and the next one's if outside.
+        const auto extent =
+          [this, &in](const int last, const int n, const auto &index) {
+            double e = last + 1. - fraction_at(index(last));
+            if (last + 1 < n && !in[index(last + 1)])
+              e += 1. - fraction_at(index(last + 1));
+            return e * h;
+          };
+        int bottom = top;
+        while (bottom + 1 < n_d && in[(bottom + 1) * n_r])
+          ++bottom;
+        const double depth =
+          extent(bottom, n_d, [this](const int j) { return j * n_r; });
+        double radius = 0.;
+        for (int j = 0; j < n_d; ++j)
+          for (int i = n_r - 1; i >= 0; --i)
+            if (in[j * n_r + i])
               {
-                width += (1. - fraction(i, j)) * h;
-                if (!in[j * n_r + i])
-                  break;
+                radius =
+                  std::max(radius, extent(i, n_r, [this, j](const int a) {
+                             return j * n_r + a;
+                           }));
+                break;
               }
-            radius = std::max(radius, width);
-          }
         return {depth, radius};
       }
 
     private:
+      /// The fraction of bin @p k (j n_r + i); a bin the mesh does not
+      /// cover is solid ground.
+      double
+      fraction_at(const int k) const
+      {
+        const double w = sums[2 * k + 1];
+        return w > 0. ? sums[2 * k] / w : 1.;
+      }
+
       double
       fraction(const int i, const int j) const
       {
-        const double w = sums[2 * (j * n_r + i) + 1];
-        // A bin the mesh does not cover is solid ground.
-        return w > 0. ? sums[2 * (j * n_r + i)] / w : 1.;
+        return fraction_at(j * n_r + i);
       }
 
       bool
