@@ -186,6 +186,7 @@ namespace regolith::drivers
     adaptivity::MeshAdaptation<dim>::declare_parameters(prm);
     problem::MaterialRegions<dim>::declare_parameters(prm);
     postprocess::ImpactDiagnostics<dim>::declare_parameters(prm);
+    sources::EnergyDeposition<dim>::declare_parameters(prm);
   }
 
 
@@ -239,6 +240,7 @@ namespace regolith::drivers
                                         regions.material_list(),
                                         eos,
                                         geometry.axisymmetric);
+    deposition.parse_parameters(prm, regions, geometry.axisymmetric);
     if (regions.n_materials() > 0)
       {
         // Solids have their own compiled list (dg::create_dg_operator).
@@ -404,13 +406,25 @@ namespace regolith::drivers
                   "(REGOLITH_SIMD=off); the face-centric loop runs instead.");
 
     problem::ConservedStateFunction<dim> initial(problem.solution, eos, 0.);
+    // The burst's energy on the (re)built initial state.
+    sources::DepositionReport deposit_report;
+    const auto                deposit = [&]() {
+      if (!deposition.enabled())
+        return;
+      deposit_report = deposition.deposit(mapping, dof_handler, solution);
+      op->limit(solution);
+      result.deposited_energy = deposit_report.deposited;
+    };
     if (checkpoints.resuming())
       {
         solution.copy_locally_owned_data_from(resumed_solution);
         resumed_solution.reinit(0);
       }
     else if (regions.n_materials() > 0)
-      set_multimaterial_state(mapping, dof_handler, *op, solution);
+      {
+        set_multimaterial_state(mapping, dof_handler, *op, solution);
+        deposit();
+      }
     else
       {
         // The user's data first (bad input, exit 1), then its projection.
@@ -449,7 +463,10 @@ namespace regolith::drivers
       if (adapt())
         {
           if (regions.n_materials() > 0)
-            set_multimaterial_state(mapping, dof_handler, *op, solution);
+            {
+              set_multimaterial_state(mapping, dof_handler, *op, solution);
+              deposit();
+            }
           else
             {
               op->project(initial, solution);
@@ -460,6 +477,9 @@ namespace regolith::drivers
                       " cells, " + std::to_string(dof_handler.n_dofs()) +
                       " DoFs");
         }
+
+    if (deposition.enabled() && !checkpoints.resuming())
+      log.report(deposition.describe(deposit_report));
 
     // The state the first step starts from must be admissible before
     // anything is written; later states are checked after every step.
@@ -512,7 +532,7 @@ namespace regolith::drivers
           regions.material_list().names,
           regions.material_list().has_strength(),
           true,
-          impact_diagnostics.column_names(),
+          extra_column_names(),
           std::vector<unsigned int>(flux_ids.begin(), flux_ids.end()));
       }
 
@@ -545,13 +565,18 @@ namespace regolith::drivers
       op->compute_integrals(solution);
     // Impact diagnostics' columns (none unless Impact diagnostics/Target);
     // beta is measured against the initial momentum along -z.
+    // Then the deposited energy (constant: the energy balance's source).
     const auto impact_columns = [&](const dg::VectorType &w) {
-      return impact_diagnostics.compute(mapping,
-                                        dof_handler,
-                                        w,
-                                        -initial_integrals.momentum[dim - 1],
-                                        result.boundary_fluxes,
-                                        flux_ids);
+      std::vector<double> values =
+        impact_diagnostics.compute(mapping,
+                                   dof_handler,
+                                   w,
+                                   -initial_integrals.momentum[dim - 1],
+                                   result.boundary_fluxes,
+                                   flux_ids);
+      if (deposition.enabled())
+        values.push_back(result.deposited_energy);
+      return values;
     };
     if (!checkpoints.resuming())
       {
@@ -586,8 +611,9 @@ namespace regolith::drivers
         s.field_outputs = fields->save_state();
       if (statistics)
         s.statistics_size = statistics->size();
-      s.removed_energy  = result.removed_energy;
-      s.boundary_fluxes = result.boundary_fluxes;
+      s.removed_energy   = result.removed_energy;
+      s.deposited_energy = result.deposited_energy;
+      s.boundary_fluxes  = result.boundary_fluxes;
       return s;
     };
     if (checkpoints.resuming())
@@ -599,6 +625,7 @@ namespace regolith::drivers
         initial_integrals          = s.initial_integrals;
         statistics_lines           = s.report_lines;
         result.removed_energy      = s.removed_energy;
+        result.deposited_energy    = s.deposited_energy;
         if (s.boundary_fluxes.size() == result.boundary_fluxes.size())
           result.boundary_fluxes = s.boundary_fluxes;
         else if (s.boundary_fluxes.size() == op->n_solution_components())

@@ -186,6 +186,7 @@ namespace regolith::drivers
         << "  \"n_step_retries\": " << r.n_step_retries << ",\n"
         << "  \"n_repaired_means\": " << r.n_repaired_means << ",\n"
         << "  \"removed_energy\": " << r.removed_energy << ",\n"
+        << "  \"deposited_energy\": " << r.deposited_energy << ",\n"
         << "  \"simd_lanes\": " << n_simd_lanes << ",\n"
         << "  \"final_time\": " << r.final_time << ",\n"
         << "  \"wall_time\": " << r.wall_time << ",\n"

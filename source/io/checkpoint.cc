@@ -319,6 +319,7 @@ namespace regolith::io
         << "n_outputs " << state.n_outputs << '\n'
         << "statistics_size " << state.statistics_size << '\n'
         << "removed_energy " << hex(state.removed_energy) << '\n'
+        << "deposited_energy " << hex(state.deposited_energy) << '\n'
         << "boundary_fluxes";
     for (const double f : state.boundary_fluxes)
       out << ' ' << hex(f);
@@ -407,6 +408,9 @@ namespace regolith::io
     // (Absent from checkpoints written before 2026-12-21.)
     state.removed_energy =
       value.count("removed_energy") ? from_hex(value["removed_energy"]) : 0.;
+    state.deposited_energy = value.count("deposited_energy") ?
+                               from_hex(value["deposited_energy"]) :
+                               0.;
     state.boundary_fluxes.clear();
     if (value.count("boundary_fluxes"))
       {

@@ -351,6 +351,15 @@ namespace regolith::problem
 
 
   template <int dim>
+  double
+  MaterialRegions<dim>::density(const dealii::Point<dim> &x,
+                                const unsigned int        m) const
+  {
+    return states[m]->value(x, 0.).density;
+  }
+
+
+  template <int dim>
   void
   MaterialRegions<dim>::mixture_state(const dealii::Point<dim>  &x,
                                       const std::vector<double> &fraction,

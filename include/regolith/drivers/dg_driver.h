@@ -17,6 +17,7 @@
 #include <regolith/postprocess/line_probe.h>
 #include <regolith/problem/flow_problem.h>
 #include <regolith/problem/material_regions.h>
+#include <regolith/sources/energy_deposition.h>
 
 #include <string>
 
@@ -63,6 +64,17 @@ namespace regolith::drivers
       return regions.n_materials() > 0 ? regions.n_components() : dim + 2;
     }
 
+    /// statistics.csv's columns after the balances: the impact
+    /// diagnostics', then deposited_energy with an Energy deposition.
+    std::vector<std::string>
+    extra_column_names() const
+    {
+      std::vector<std::string> names = impact_diagnostics.column_names();
+      if (deposition.enabled())
+        names.push_back("deposited_energy");
+      return names;
+    }
+
     /// The initial state of a multi-material run, relaxed and limited.
     void
     set_multimaterial_state(const dealii::Mapping<dim>    &mapping,
@@ -83,6 +95,8 @@ namespace regolith::drivers
     problem::MaterialRegions<dim>       regions;
     postprocess::LineProbe<dim>         line_probe;
     postprocess::ImpactDiagnostics<dim> impact_diagnostics;
+    /// A burst's energy put in at t = 0 (subsection Energy deposition).
+    sources::EnergyDeposition<dim> deposition;
 
     unsigned int           degree;
     physics::NumericalFlux flux;

@@ -22,6 +22,8 @@ namespace regolith::drivers
     /// Total energy removed at energy ceilings (multi-material relax()) by
     /// the accepted steps of this run (J; J/m in 2D, J/m^2 in 1D).
     double removed_energy = 0.;
+    /// Energy the Energy deposition source put in at t = 0, J.
+    double deposited_energy = 0.;
     /// Time integral of the numerical flux out through the boundary, per
     /// solution component (mass, momentum, energy first), of the accepted
     /// steps: mass + its outflow stays at the initial mass, momentum + its

@@ -67,6 +67,8 @@ namespace regolith::io
     std::uintmax_t             statistics_size = 0;
     /// Energy taken at the energy ceilings so far (J, per metre in 2D).
     double removed_energy = 0.;
+    /// Energy deposited at t = 0 by the Energy deposition source, J.
+    double deposited_energy = 0.;
     /// Time integral of the outward boundary flux so far, per component.
     std::vector<double> boundary_fluxes;
   };

@@ -102,6 +102,11 @@ namespace regolith::problem
     unsigned int
     material_at(const dealii::Point<dim> &x) const;
 
+    /// Material @p m's initial density at @p x (its Initial density
+    /// expression, wherever x is).
+    double
+    density(const dealii::Point<dim> &x, unsigned int m) const;
+
     /// The conserved state at @p x for the volume fractions @p fraction
     /// (floored and normalized here) into @p w.
     void
