@@ -187,6 +187,7 @@ namespace regolith::drivers
     problem::MaterialRegions<dim>::declare_parameters(prm);
     postprocess::ImpactDiagnostics<dim>::declare_parameters(prm);
     sources::EnergyDeposition<dim>::declare_parameters(prm);
+    sources::SelfGravity<dim>::declare_parameters(prm);
   }
 
 
@@ -241,6 +242,7 @@ namespace regolith::drivers
                                         eos,
                                         geometry.axisymmetric);
     deposition.parse_parameters(prm, regions, geometry.axisymmetric);
+    gravity_settings.parse_parameters(prm, geometry.axisymmetric);
     if (regions.n_materials() > 0)
       {
         // Solids have their own compiled list (dg::create_dg_operator).
@@ -406,6 +408,9 @@ namespace regolith::drivers
                   "(REGOLITH_SIMD=off); the face-centric loop runs instead.");
 
     problem::ConservedStateFunction<dim> initial(problem.solution, eos, 0.);
+    // Self-gravity on a copy of its settings (solve() keeps its mesh data).
+    sources::SelfGravity<dim> gravity       = gravity_settings;
+    bool                      gravity_stale = true;
     // The burst's energy on the (re)built initial state.
     sources::DepositionReport deposit_report;
     const auto                deposit = [&]() {
@@ -454,6 +459,7 @@ namespace regolith::drivers
                             solution,
                             extra_refinements))
         return false;
+      gravity_stale = true;
       integrator.reinit(solution);
       return true;
     };
@@ -576,6 +582,18 @@ namespace regolith::drivers
                                    flux_ids);
       if (deposition.enabled())
         values.push_back(result.deposited_energy);
+      if (gravity.enabled())
+        {
+          // Solved again after a mesh change and every Recompute interval.
+          if (gravity_stale)
+            {
+              gravity.solve(mapping, dof_handler, w, 0);
+              log.message(gravity.describe());
+              gravity_stale = false;
+            }
+          for (const double v : gravity.columns(mapping, dof_handler, w))
+            values.push_back(v);
+        }
       return values;
     };
     if (!checkpoints.resuming())
@@ -741,6 +759,8 @@ namespace regolith::drivers
         const double step_dt_taken = taken_dt;
         time += step_dt_taken;
         ++step;
+        if (gravity.interval() > 0 && step % gravity.interval() == 0)
+          gravity_stale = true;
 
         const bool output_now = time >= next_output * (1. - 1e-12);
         if (statistics &&

@@ -18,6 +18,7 @@
 #include <regolith/problem/flow_problem.h>
 #include <regolith/problem/material_regions.h>
 #include <regolith/sources/energy_deposition.h>
+#include <regolith/sources/self_gravity.h>
 
 #include <string>
 
@@ -72,6 +73,8 @@ namespace regolith::drivers
       std::vector<std::string> names = impact_diagnostics.column_names();
       if (deposition.enabled())
         names.push_back("deposited_energy");
+      for (const auto &name : gravity_settings.column_names())
+        names.push_back(name);
       return names;
     }
 
@@ -97,6 +100,9 @@ namespace regolith::drivers
     postprocess::ImpactDiagnostics<dim> impact_diagnostics;
     /// A burst's energy put in at t = 0 (subsection Energy deposition).
     sources::EnergyDeposition<dim> deposition;
+    /// The settings of the self-gravity solve (subsection Gravity); run()
+    /// solves on a copy.
+    sources::SelfGravity<dim> gravity_settings;
 
     unsigned int           degree;
     physics::NumericalFlux flux;
