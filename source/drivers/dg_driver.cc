@@ -237,6 +237,7 @@ namespace regolith::drivers
     // Several materials: their regions and states replace the Initial
     // conditions; boundaries stay (doc/multimaterial.md).
     regions.parse_parameters(prm, geometry.lower);
+    regions.axisymmetric = geometry.axisymmetric;
     impact_diagnostics.parse_parameters(prm,
                                         regions.material_list(),
                                         eos,

@@ -558,6 +558,7 @@ namespace regolith::problem
         // point owns it.
         std::fill(fraction.begin(), fraction.end(), 0.);
         const unsigned int n_samples = Utilities::pow(s, dim);
+        double             total     = 0.;
         for (unsigned int i = 0; i < n_samples; ++i)
           {
             Point<dim>   unit;
@@ -566,8 +567,12 @@ namespace regolith::problem
               unit[d] = (index % s + 0.5) / s;
             const Point<dim> x =
               mapping.transform_unit_to_real_cell(cell, unit);
-            fraction[material_at(x)] += 1. / n_samples;
+            const double weight = axisymmetric ? std::abs(x[0]) : 1.;
+            fraction[material_at(x)] += weight;
+            total += weight;
           }
+        for (auto &f : fraction)
+          f /= total;
 
         for (unsigned int q = 0; q < n_points; ++q)
           mixture_state(mapping.transform_unit_to_real_cell(cell,

@@ -521,7 +521,8 @@ namespace regolith::sources
     // check points (problem::MaterialRegions::interpolate()).
     const QGauss<dim>        gauss(base.degree + 1);
     const QGaussLobatto<dim> lobatto(base.degree + 2);
-    const unsigned int       n_q = gauss.size();
+    const unsigned int       n_q  = gauss.size();
+    const double             n_1d = base.degree + 1;
     FullMatrix<double>       shape(n_q, n_q), to_nodes(n_q, n_q);
     for (unsigned int q = 0; q < n_q; ++q)
       for (unsigned int j = 0; j < n_q; ++j)
@@ -603,7 +604,7 @@ namespace regolith::sources
           emitted * cell_share[cell->active_cell_index()];
         values.reinit(cell);
         cell->get_dof_indices(dofs);
-        double total = 0., volume = 0.;
+        double total = 0., volume = 0., cell_density = 0.;
         for (unsigned int q = 0; q < n_q; ++q)
           {
             const Point<dim> &x = values.quadrature_point(q);
@@ -611,17 +612,23 @@ namespace regolith::sources
               values.JxW(q) * (axisymmetric ? 2. * numbers::PI * x[0] : 1.);
             const double rho = absorbing_density(x);
             densest          = std::max(densest, rho);
+            cell_density     = std::max(cell_density, rho);
             q_values[q]      = rho > 0. ? rho * transmission(x) /
                                        (x - burst_point).norm_square() :
                                           0.;
             total += weights[q] * q_values[q];
             volume += weights[q];
           }
-        const double mean = cell_energy / volume;
+        // A layer thinner than the Gauss points' spacing is not resolved
+        // by the cell's polynomial: its energy is spread uniformly (a
+        // steep in-cell profile of an unresolved layer only makes the
+        // first steps fragile).
+        const double mean    = cell_energy / volume;
+        const double spacing = cell->minimum_vertex_distance() / n_1d;
+        const bool   resolved =
+          total > 0. && std::isfinite(total) && lambda / cell_density > spacing;
         for (unsigned int q = 0; q < n_q; ++q)
-          q_values[q] = total > 0. && std::isfinite(total) ?
-                          q_values[q] * cell_energy / total :
-                          mean;
+          q_values[q] = resolved ? q_values[q] * cell_energy / total : mean;
         // Non-negative at the Gauss-Lobatto points (Zhang & Shu 2010 form).
         double lowest = 0.;
         for (unsigned int p = 0; p < lobatto.size(); ++p)

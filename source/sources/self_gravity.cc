@@ -315,6 +315,16 @@ namespace regolith::sources
       names.push_back("potential_" + std::to_string(i));
     names.push_back("bound_mass");
     names.push_back("unbound_mass");
+    // The bound material's mass-weighted velocity (the deflection), in r-z
+    // along the axis only (the radial components cancel).
+    const char *axes[3] = {"x", "y", "z"};
+    for (unsigned int d = axisymmetric ? dim - 1 : 0; d < dim; ++d)
+      names.push_back(std::string("bound_velocity_") +
+                      axes[dim == 2 && d == 1 ? 2 : d]);
+    for (unsigned int i = 0; i < report_points.size(); ++i)
+      for (unsigned int d = 0; d < dim; ++d)
+        names.push_back("velocity_" + std::to_string(i) + "_" +
+                        (dim == 2 ? (d == 0 ? "r" : "z") : axes[d]));
     return names;
   }
 
@@ -343,7 +353,7 @@ namespace regolith::sources
     const FEValuesExtractors::Scalar density(0);
     const FEValuesExtractors::Vector momenta(1);
     solution.update_ghost_values();
-    double masses[2] = {0., 0.}; // bound, unbound
+    double masses[2 + dim] = {}; // bound, unbound, bound momentum
     for (const auto &cell : dg_dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -365,14 +375,45 @@ namespace regolith::sources
                 0.5 * momentum[q].norm_square() / (rho[q] * rho[q]) +
                 potential_values[q];
               masses[specific > 0. ? 1 : 0] += w * rho[q];
+              if (!(specific > 0.))
+                for (unsigned int d = 0; d < dim; ++d)
+                  masses[2 + d] += w * momentum[q][d];
             }
         }
     const MPI_Comm comm = dg_dofs.get_communicator();
-    Utilities::MPI::sum(ArrayView<const double>(masses, 2),
+    Utilities::MPI::sum(ArrayView<const double>(masses, 2 + dim),
                         comm,
-                        ArrayView<double>(masses, 2));
+                        ArrayView<double>(masses, 2 + dim));
     result.push_back(masses[0]);
     result.push_back(masses[1]);
+    for (unsigned int d = axisymmetric ? dim - 1 : 0; d < dim; ++d)
+      result.push_back(masses[0] > 0. ? masses[2 + d] / masses[0] : 0.);
+    // The velocity at the report points (the first owned cell holding it).
+    for (const auto &p : report_points)
+      {
+        double found[1 + dim] = {};
+        for (const auto &cell : dg_dofs.active_cell_iterators())
+          if (cell->is_locally_owned() && cell->point_inside(p))
+            {
+              const Quadrature<dim> point(
+                mapping.transform_real_to_unit_cell(cell, p));
+              FEValues<dim> v(mapping, dg_dofs.get_fe(), point, update_values);
+              v.reinit(cell);
+              std::vector<double>         r(1);
+              std::vector<Tensor<1, dim>> m(1);
+              v[density].get_function_values(solution, r);
+              v[momenta].get_function_values(solution, m);
+              found[0] = 1.;
+              for (unsigned int d = 0; d < dim; ++d)
+                found[1 + d] = m[0][d] / r[0];
+              break;
+            }
+        Utilities::MPI::sum(ArrayView<const double>(found, 1 + dim),
+                            comm,
+                            ArrayView<double>(found, 1 + dim));
+        for (unsigned int d = 0; d < dim; ++d)
+          result.push_back(found[0] > 0. ? found[1 + d] / found[0] : 0.);
+      }
     return result;
   }
 

@@ -34,7 +34,8 @@ namespace regolith::problem
    * x, y, z, inside where it is > 0 (union = max, intersection = min,
    * difference = min(f, -g)); later materials are painted over earlier
    * ones, so the first is the background. Each cell's volume fractions are
-   * the fractions of its s^dim sub-cell sample points in each material
+   * the fractions of its s^dim sub-cell sample points in each material (in
+   * r-z weighted by their radius: fractions of the volume of revolution)
    * (cell-constant); partial densities, energies and the mixture state are
    * interpolated at the DG nodes from the materials' initial states, with
    * the velocity weighted by mass.
@@ -116,6 +117,10 @@ namespace regolith::problem
 
     /// Sub-cell samples per direction.
     unsigned int samples_per_direction = 8;
+
+    /// r-z: the samples count with their radius, so that the volume
+    /// fractions are fractions of the cell's volume of revolution.
+    bool axisymmetric = false;
 
   private:
     physics::MaterialList                                     materials;

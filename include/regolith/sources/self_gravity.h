@@ -67,7 +67,9 @@ namespace regolith::sources
           dealii::types::boundary_id     axis_id);
 
     /// Statistics columns: the potential at the Report points, the bound
-    /// and the unbound mass.
+    /// and the unbound mass, the bound material's mass-weighted velocity
+    /// (bound_velocity_z in r-z; x, y, z in 3D: the deflection) and the
+    /// velocity at the Report points (velocity_<i>_<r|z> or _<x|y|z>).
     std::vector<std::string>
     column_names() const;
 
