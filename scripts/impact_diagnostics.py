@@ -12,10 +12,9 @@ as RUN_DIR/impact_diagnostics.csv and printed:
   steel, gas), found as the solver's postprocessor finds it (doc/impact.md):
   the regolith fraction averaged over square (r, depth) bins of BIN m
   (default 0.25; here each output triangle counts in the bin of its
-  centroid), the bins below 1/2 connected to the topmost such bin on the
-  axis; the depth is the lower end of their run down the axis, the radius
-  their outermost bin, each with the cavity shares of the last bin and
-  the next;
+  centroid), the bins below 1/2 connected to the axis column's; the depth
+  is the deepest such axis bin, the radius their outermost bin, each with
+  the cavity shares of the last bin and the next;
 - the target's momentum in the impact direction (-z) without the escaping
   ejecta, sum over the cells of
   the regolith's partial density times the velocity, weighted by 2 pi r,
@@ -57,9 +56,9 @@ def crater(r, depth, area, fraction, h):
     cavity_on_axis = np.nonzero(f[:, 0] < 0.5)[0]
     if len(cavity_on_axis) == 0:
         return 0.0, 0.0
-    top = cavity_on_axis[0]
-    inside[top, 0] = True
-    front = [(top, 0)]
+    front = [(j, 0) for j in cavity_on_axis]
+    for j in cavity_on_axis:
+        inside[j, 0] = True
     while front:
         jj, ii = front.pop()
         for b, c in ((jj - 1, ii), (jj + 1, ii), (jj, ii - 1), (jj, ii + 1)):
@@ -74,10 +73,7 @@ def crater(r, depth, area, fraction, h):
             e += 1.0 - values[last + 1]
         return e * h
 
-    bottom = top
-    while bottom + 1 < n_d and inside[bottom + 1, 0]:
-        bottom += 1
-    depth_c = extent(f[:, 0], inside[:, 0], bottom)
+    depth_c = extent(f[:, 0], inside[:, 0], cavity_on_axis[-1])
     radius_c = 0.0
     for jj in range(n_d):
         members = np.nonzero(inside[jj])[0]

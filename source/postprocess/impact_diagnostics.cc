@@ -81,25 +81,29 @@ namespace regolith::postprocess
 
       /**
        * The crater's depth and radius. The crater is the set of cavity bins
-       * connected to the topmost cavity bin of the axis column (a thin lid
-       * of mixed material above it, the impactor's entry smeared over a
-       * cell, does not hide the crater below). Its depth: the lower end of
-       * its contiguous run down the axis column, its radius: the outermost
-       * crater bin of any row; each from the bin's index plus the cavity
-       * shares (1 - fraction) of that bin and of the next one outward (a
-       * volume-of-fluid estimate within a bin).
+       * connected to the cavity bins of the axis column (mixed bins of the
+       * impactor's smeared channel or a lid at the surface do not hide the
+       * cavity below them; a cavity away from the axis is not crater). Its
+       * depth: the deepest crater bin of the axis column, its radius: the
+       * outermost crater bin of any row; each from the bin's index plus
+       * the cavity shares (1 - fraction) of that bin and of the next one
+       * outward (a volume-of-fluid estimate within a bin).
        */
       std::pair<double, double>
       crater() const
       {
-        int top = 0;
-        while (top < n_d && !cavity(0, top))
-          ++top;
-        if (top == n_d)
-          return {0., 0.};
         std::vector<char> in(n_r * n_d, 0);
-        std::vector<int>  front = {top * n_r};
-        in[top * n_r]           = 1;
+        std::vector<int>  front;
+        int               bottom = -1;
+        for (int j = 0; j < n_d; ++j)
+          if (cavity(0, j))
+            {
+              in[j * n_r] = 1;
+              front.push_back(j * n_r);
+              bottom = j;
+            }
+        if (bottom < 0)
+          return {0., 0.};
         while (!front.empty())
           {
             const int k = front.back();
@@ -125,9 +129,6 @@ namespace regolith::postprocess
               e += 1. - fraction_at(index(last + 1));
             return e * h;
           };
-        int bottom = top;
-        while (bottom + 1 < n_d && in[(bottom + 1) * n_r])
-          ++bottom;
         const double depth =
           extent(bottom, n_d, [this](const int j) { return j * n_r; });
         double radius = 0.;

@@ -28,10 +28,10 @@ namespace regolith::postprocess
    * - crater_depth, crater_radius: the cavity (target fraction below 1/2:
    *   impactor, gas, voids) connected to the impact point, found in square
    *   (r, depth) bins of the Crater bin size below z0 (in 3D in the plane
-   *   y = 0): the bins below 1/2 connected through their edges to the
-   *   topmost such bin of the axis column; the depth is the lower end of
-   *   their run down the axis, the radius their outermost bin, each with
-   *   the cavity shares (1 - fraction) of the last bin and the next;
+   *   y = 0): the bins below 1/2 connected through their edges to those
+   *   of the axis column; the depth is the deepest such axis bin, the
+   *   radius their outermost bin, each with the cavity shares
+   *   (1 - fraction) of the last bin and the next;
    * - target_momentum: the momentum in the impact direction of the target
    *   without its escaping ejecta, integral of its partial density times
    *   -u_z (2 pi r weighted in r-z), and beta = target_momentum / the run's
