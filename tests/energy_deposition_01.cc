@@ -64,13 +64,15 @@ subsection Output
 end
 subsection Multi-material
   set Number of materials = 2
-)" + multimaterial_test::material_section(1,
-                                          "gas",
-                                          "1",
-                                          multimaterial_test::monatomic_gas,
-                                          "1e-3",
-                                          "0; 0",
-                                          "100") +
+)" +
+           multimaterial_test::material_section(
+             1,
+             "gas",
+             "1",
+             multimaterial_test::monatomic_gas,
+             "1e-3",
+             "0; 0",
+             "100") +
            multimaterial_test::material_section(
              2,
              "body",
@@ -95,25 +97,30 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const double kt     = 4.184e12;
-  const double sphere = (1. - std::sqrt(1. - 1. / 9.)) / 2.;
-  const std::string burst = "  set Model = point burst\n"
-                            "  set Energy = 1e-6\n"
-                            "  set Profile = custom\n"
-                            "  set Attenuation length = 0.1\n"
-                            "  set Ray step = 0.01\n";
-  const auto sphere_case = [&](const std::string &deposition) {
-    return case_text(
-      "1 - sqrt(x^2 + y^2)", "0, -2", "2, 2", "16, 32", deposition);
+  const double                             kt = 4.184e12;
+  const double      sphere      = (1. - std::sqrt(1. - 1. / 9.)) / 2.;
+  const std::string burst       = "  set Model = point burst\n"
+                                  "  set Energy = 1e-6\n"
+                                  "  set Profile = custom\n"
+                                  "  set Attenuation length = 0.1\n"
+                                  "  set Ray step = 0.01\n";
+  const auto        sphere_case = [&](const std::string &deposition) {
+    return case_text("1 - sqrt(x^2 + y^2)",
+                     "0, -2",
+                     "2, 2",
+                     "16, 32",
+                     deposition);
   };
 
   // The sphere, device yield.
   std::string log;
-  int         status = multimaterial_test::run(
-    sphere_case(burst + "  set Burst position = 0, 3\n"
-                        "  set Energy is = device yield\n"),
-    &log);
-  const double deposited = multimaterial_test::summary_value("deposited_energy");
+  int         status =
+    multimaterial_test::run(sphere_case(burst +
+                                        "  set Burst position = 0, 3\n"
+                                        "  set Energy is = device yield\n"),
+                            &log);
+  const double deposited =
+    multimaterial_test::summary_value("deposited_energy");
   const double with_burst =
     multimaterial_test::read_csv("out/statistics.csv").get("energy", 0);
   std::printf("sphere: status %d, absorbed fraction %.5f, analytic %.5f "
@@ -134,11 +141,11 @@ main(int argc, char **argv)
               near(with_burst - without, deposited, 1e-9));
 
   // Deposited mode, burst from the standoff distance.
-  status = multimaterial_test::run(
-    sphere_case(burst + "  set Standoff distance = 2\n"
-                        "  set Burst direction = 0, 1\n"
-                        "  set Body centre = 0, 0\n"),
-    &log);
+  status =
+    multimaterial_test::run(sphere_case(burst + "  set Standoff distance = 2\n"
+                                                "  set Burst direction = 0, 1\n"
+                                                "  set Body centre = 0, 0\n"),
+                            &log);
   std::printf("deposited mode: status %d, burst at (0, 3): %s, energy %.6e J "
               "= 1e-6 kt within 1e-12: %s\n",
               status,

@@ -8,8 +8,8 @@
 // -G M (3 R^2 - r^2) / (2 R^3) inside and -G M / r outside (M = 4/3 pi R^3
 // rho): at the centre, on the surface at the pole and at the equator, and
 // at r = 2, within 1 % (the cells cut by the surface carry sampled volume
-// fractions, weighted by radius: the run's mass is 0.28 % above M). The bound mass is all the
-// mass at rest. Run on 1 and 2 ranks: the same output.
+// fractions, weighted by radius: the run's mass is 0.28 % above M). The bound
+// mass is all the mass at rest. Run on 1 and 2 ranks: the same output.
 #include <deal.II/base/mpi.h>
 
 #include <cmath>
