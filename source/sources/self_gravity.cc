@@ -47,6 +47,48 @@ namespace regolith::sources
       double             gm;
       dealii::Point<dim> c;
     };
+
+    /// All components of @p vector at @p x, from the first locally owned
+    /// cell of @p dofs that holds it; collective (the ranks agree through
+    /// sums of the values and of a count). Throws if no cell holds x.
+    template <int dim, typename Vector>
+    std::vector<double>
+    values_at(const dealii::Mapping<dim>    &mapping,
+              const dealii::DoFHandler<dim> &dofs,
+              const Vector                  &vector,
+              const dealii::Point<dim>      &x)
+    {
+      using namespace dealii;
+      const unsigned int  n = dofs.get_fe().n_components();
+      std::vector<double> found(n + 1, 0.);
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (cell->is_locally_owned() && cell->point_inside(x))
+          {
+            const Quadrature<dim> point(
+              mapping.transform_real_to_unit_cell(cell, x));
+            FEValues<dim> v(mapping, dofs.get_fe(), point, update_values);
+            v.reinit(cell);
+            std::vector<dealii::Vector<double>> value(1,
+                                                      dealii::Vector<double>(
+                                                        n));
+            v.get_function_values(vector, value);
+            for (unsigned int c = 0; c < n; ++c)
+              found[c] = value[0][c];
+            found[n] = 1.;
+            break;
+          }
+      Utilities::MPI::sum(ArrayView<const double>(found),
+                          dofs.get_communicator(),
+                          ArrayView<double>(found));
+      AssertThrow(found[n] > 0.,
+                  ExcMessage("Gravity/Report points: a point outside the "
+                             "mesh"));
+      const double count = found[n];
+      found.resize(n);
+      for (auto &v : found)
+        v /= count;
+      return found;
+    }
   } // namespace
 
 
@@ -278,29 +320,7 @@ namespace regolith::sources
   SelfGravity<dim>::potential(const dealii::Mapping<dim> &mapping,
                               const dealii::Point<dim>   &x) const
   {
-    using namespace dealii;
-    // The first locally owned cell that holds x evaluates; the ranks agree
-    // through the sums of value and count.
-    double found[2] = {0., 0.};
-    for (const auto &cell : dofs->active_cell_iterators())
-      if (cell->is_locally_owned() && cell->point_inside(x))
-        {
-          const Point<dim> unit = mapping.transform_real_to_unit_cell(cell, x);
-          const Quadrature<dim> point(unit);
-          FEValues<dim> v(mapping, dofs->get_fe(), point, update_values);
-          v.reinit(cell);
-          std::vector<double> value(1);
-          v.get_function_values(phi, value);
-          found[0] = value[0], found[1] = 1.;
-          break;
-        }
-    const MPI_Comm comm = dofs->get_communicator();
-    Utilities::MPI::sum(ArrayView<const double>(found, 2),
-                        comm,
-                        ArrayView<double>(found, 2));
-    AssertThrow(found[1] > 0.,
-                ExcMessage("Gravity/Report points: a point outside the mesh"));
-    return found[0] / found[1];
+    return values_at(mapping, *dofs, phi, x)[0];
   }
 
 
@@ -388,31 +408,12 @@ namespace regolith::sources
     result.push_back(masses[1]);
     for (unsigned int d = axisymmetric ? dim - 1 : 0; d < dim; ++d)
       result.push_back(masses[0] > 0. ? masses[2 + d] / masses[0] : 0.);
-    // The velocity at the report points (the first owned cell holding it).
+    // The velocity at the report points: momentum over density.
     for (const auto &p : report_points)
       {
-        double found[1 + dim] = {};
-        for (const auto &cell : dg_dofs.active_cell_iterators())
-          if (cell->is_locally_owned() && cell->point_inside(p))
-            {
-              const Quadrature<dim> point(
-                mapping.transform_real_to_unit_cell(cell, p));
-              FEValues<dim> v(mapping, dg_dofs.get_fe(), point, update_values);
-              v.reinit(cell);
-              std::vector<double>         r(1);
-              std::vector<Tensor<1, dim>> m(1);
-              v[density].get_function_values(solution, r);
-              v[momenta].get_function_values(solution, m);
-              found[0] = 1.;
-              for (unsigned int d = 0; d < dim; ++d)
-                found[1 + d] = m[0][d] / r[0];
-              break;
-            }
-        Utilities::MPI::sum(ArrayView<const double>(found, 1 + dim),
-                            comm,
-                            ArrayView<double>(found, 1 + dim));
+        const std::vector<double> w = values_at(mapping, dg_dofs, solution, p);
         for (unsigned int d = 0; d < dim; ++d)
-          result.push_back(found[0] > 0. ? found[1 + d] / found[0] : 0.);
+          result.push_back(w[1 + d] / w[0]);
       }
     return result;
   }
