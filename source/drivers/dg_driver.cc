@@ -188,6 +188,7 @@ namespace regolith::drivers
     postprocess::ImpactDiagnostics<dim>::declare_parameters(prm);
     sources::EnergyDeposition<dim>::declare_parameters(prm);
     sources::SelfGravity<dim>::declare_parameters(prm);
+    postprocess::StandoffDiagnostics<dim>::declare_parameters(prm);
   }
 
 
@@ -244,6 +245,11 @@ namespace regolith::drivers
                                         geometry.axisymmetric);
     deposition.parse_parameters(prm, regions, geometry.axisymmetric);
     gravity_settings.parse_parameters(prm, geometry.axisymmetric);
+    standoff_diagnostics.parse_parameters(prm,
+                                          regions,
+                                          deposition,
+                                          eos,
+                                          geometry.axisymmetric);
     if (regions.n_materials() > 0)
       {
         // Solids have their own compiled list (dg::create_dg_operator).
@@ -572,7 +578,8 @@ namespace regolith::drivers
       op->compute_integrals(solution);
     // Impact diagnostics' columns (none unless Impact diagnostics/Target);
     // beta is measured against the initial momentum along -z.
-    // Then the deposited energy (constant: the energy balance's source).
+    // Then the deposited energy (constant: the energy balance's source),
+    // the gravity columns and the standoff diagnostics'.
     const auto impact_columns = [&](const dg::VectorType &w) {
       std::vector<double> values =
         impact_diagnostics.compute(mapping,
@@ -595,6 +602,9 @@ namespace regolith::drivers
           for (const double v : gravity.columns(mapping, dof_handler, w))
             values.push_back(v);
         }
+      for (const double v :
+           standoff_diagnostics.compute(mapping, dof_handler, w))
+        values.push_back(v);
       return values;
     };
     if (!checkpoints.resuming())

@@ -17,6 +17,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <regolith/base/exceptions.h>
+#include <regolith/postprocess/point_values.h>
 #include <regolith/sources/self_gravity.h>
 
 #include <cmath>
@@ -47,48 +48,6 @@ namespace regolith::sources
       double             gm;
       dealii::Point<dim> c;
     };
-
-    /// All components of @p vector at @p x, from the first locally owned
-    /// cell of @p dofs that holds it; collective (the ranks agree through
-    /// sums of the values and of a count). Throws if no cell holds x.
-    template <int dim, typename Vector>
-    std::vector<double>
-    values_at(const dealii::Mapping<dim>    &mapping,
-              const dealii::DoFHandler<dim> &dofs,
-              const Vector                  &vector,
-              const dealii::Point<dim>      &x)
-    {
-      using namespace dealii;
-      const unsigned int  n = dofs.get_fe().n_components();
-      std::vector<double> found(n + 1, 0.);
-      for (const auto &cell : dofs.active_cell_iterators())
-        if (cell->is_locally_owned() && cell->point_inside(x))
-          {
-            const Quadrature<dim> point(
-              mapping.transform_real_to_unit_cell(cell, x));
-            FEValues<dim> v(mapping, dofs.get_fe(), point, update_values);
-            v.reinit(cell);
-            std::vector<dealii::Vector<double>> value(1,
-                                                      dealii::Vector<double>(
-                                                        n));
-            v.get_function_values(vector, value);
-            for (unsigned int c = 0; c < n; ++c)
-              found[c] = value[0][c];
-            found[n] = 1.;
-            break;
-          }
-      Utilities::MPI::sum(ArrayView<const double>(found),
-                          dofs.get_communicator(),
-                          ArrayView<double>(found));
-      AssertThrow(found[n] > 0.,
-                  ExcMessage("Gravity/Report points: a point outside the "
-                             "mesh"));
-      const double count = found[n];
-      found.resize(n);
-      for (auto &v : found)
-        v /= count;
-      return found;
-    }
   } // namespace
 
 
@@ -310,8 +269,14 @@ namespace regolith::sources
     phi = x;
 
     report_values.clear();
-    for (const auto &p : report_points)
-      report_values.push_back(potential(mapping, p));
+    for (const auto &value :
+         postprocess::point_values(mapping, *dofs, phi, report_points))
+      {
+        AssertThrow(!value.empty(),
+                    ExcMessage("Gravity/Report points: a point outside the "
+                               "mesh"));
+        report_values.push_back(value[0]);
+      }
   }
 
 
@@ -320,7 +285,15 @@ namespace regolith::sources
   SelfGravity<dim>::potential(const dealii::Mapping<dim> &mapping,
                               const dealii::Point<dim>   &x) const
   {
-    return values_at(mapping, *dofs, phi, x)[0];
+    const auto values =
+      postprocess::point_values(mapping,
+                                *dofs,
+                                phi,
+                                std::vector<dealii::Point<dim>>{x});
+    AssertThrow(!values[0].empty(),
+                dealii::ExcMessage("Gravity/Report points: a point outside "
+                                   "the mesh"));
+    return values[0][0];
   }
 
 
@@ -409,9 +382,12 @@ namespace regolith::sources
     for (unsigned int d = axisymmetric ? dim - 1 : 0; d < dim; ++d)
       result.push_back(masses[0] > 0. ? masses[2 + d] / masses[0] : 0.);
     // The velocity at the report points: momentum over density.
-    for (const auto &p : report_points)
+    for (const auto &w :
+         postprocess::point_values(mapping, dg_dofs, solution, report_points))
       {
-        const std::vector<double> w = values_at(mapping, dg_dofs, solution, p);
+        AssertThrow(!w.empty(),
+                    ExcMessage("Gravity/Report points: a point outside the "
+                               "mesh"));
         for (unsigned int d = 0; d < dim; ++d)
           result.push_back(w[1 + d] / w[0]);
       }

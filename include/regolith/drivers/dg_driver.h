@@ -15,6 +15,7 @@
 #include <regolith/postprocess/field_output.h>
 #include <regolith/postprocess/impact_diagnostics.h>
 #include <regolith/postprocess/line_probe.h>
+#include <regolith/postprocess/standoff_diagnostics.h>
 #include <regolith/problem/flow_problem.h>
 #include <regolith/problem/material_regions.h>
 #include <regolith/sources/energy_deposition.h>
@@ -66,7 +67,8 @@ namespace regolith::drivers
     }
 
     /// statistics.csv's columns after the balances: the impact
-    /// diagnostics', then deposited_energy with an Energy deposition.
+    /// diagnostics', deposited_energy with an Energy deposition, the
+    /// gravity columns, then the standoff diagnostics'.
     std::vector<std::string>
     extra_column_names() const
     {
@@ -74,6 +76,8 @@ namespace regolith::drivers
       if (deposition.enabled())
         names.push_back("deposited_energy");
       for (const auto &name : gravity_settings.column_names())
+        names.push_back(name);
+      for (const auto &name : standoff_diagnostics.column_names())
         names.push_back(name);
       return names;
     }
@@ -103,6 +107,9 @@ namespace regolith::drivers
     /// The settings of the self-gravity solve (subsection Gravity); run()
     /// solves on a copy.
     sources::SelfGravity<dim> gravity_settings;
+    /// Crushed and heated depths, ablation (subsection Standoff
+    /// diagnostics).
+    postprocess::StandoffDiagnostics<dim> standoff_diagnostics;
 
     unsigned int           degree;
     physics::NumericalFlux flux;
