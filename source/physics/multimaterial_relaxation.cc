@@ -37,7 +37,8 @@ namespace regolith::physics
      * (every material expands at the one, is compressed at the other),
      * and per material on log rho (a porous material at its distension
      * alpha, MaterialList::pressure()). Returns false (nothing changed) if
-     * a pressure is not a number.
+     * a pressure is not a number or the result is not an admissible
+     * equilibrium.
      */
     bool
     equilibrate_point(const MaterialList &materials,
@@ -66,6 +67,7 @@ namespace regolith::physics
         }
       if (!(p_hi > p_lo))
         return true;
+      const double spread = p_hi - p_lo;
       // rho_k at pressure p: G(rho) = p_k(rho, e_k0 - p (1/rho - 1/rho_k0))
       // - p rises with rho; below e_min it counts as -infinity.
       const auto material_density = [&](const unsigned int i, const double p) {
@@ -101,8 +103,12 @@ namespace regolith::physics
               lo -= step;
               g_lo = G(lo);
             }
+        // Compressed to m_k / a_min and still below p: that density (the
+        // volume floor). Expanded without end and still above p (a gas at
+        // p <= 0): no density holds p.
         if ((g_lo < 0.) == (g_hi < 0.))
-          return std::exp(g_hi < 0. ? hi : lo);
+          return g_hi < 0. ? std::exp(hi) :
+                             std::numeric_limits<double>::quiet_NaN();
         int side = 0;
         for (unsigned int k = 0; k < 200 && hi - lo > 1e-14; ++k)
           {
@@ -137,9 +143,23 @@ namespace regolith::physics
           volume += m[i] / (rho[i] = material_density(i, p));
         return volume - sum;
       };
-      double f_lo = F(p_lo), f_hi = F(p_hi), p = p_lo;
-      if (!std::isfinite(f_lo) || !std::isfinite(f_hi))
+      double f_hi = F(p_hi), f_lo = F(p_lo), p = p_lo;
+      if (!std::isfinite(f_hi))
         return false;
+      // The lowest pressure may be one another material cannot hold (a
+      // solid at its pressure floor of 0 beside a gas, which holds no
+      // p <= 0): the bracket starts from the lowest pressure above it
+      // that every material can hold, found by doubling steps from p_lo.
+      if (!std::isfinite(f_lo))
+        {
+          const double width = p_hi - p_lo;
+          double       step  = 1e-15 * width;
+          for (; step < width && !std::isfinite(f_lo); step *= 2.)
+            f_lo = F(p_lo + step);
+          if (!std::isfinite(f_lo))
+            return false;
+          p_lo += step / 2.;
+        }
       if ((f_lo > 0.) && (f_hi < 0.))
         {
           int side = 0;
@@ -168,17 +188,58 @@ namespace regolith::physics
         }
       else
         p = std::abs(f_lo) < std::abs(f_hi) ? p_lo : p_hi;
-      F(p);
+      if (!std::isfinite(F(p)))
+        return false;
       // Volume fractions scaled to sum S exactly, then the energies along
       // the path: sum m_k e_k changes by -p (S - S) = 0 to round-off.
       double volume = 0.;
       for (unsigned int i = 0; i < n; ++i)
         volume += m[i] / rho[i];
+      double a_new[max_n], e_new[max_n];
       for (unsigned int i = 0; i < n; ++i)
         {
-          const double a_new = std::max(m[i] / rho[i] * sum / volume, a_min);
-          e[i] -= p * (a_new - a[i]) / m[i];
-          a[i] = a_new;
+          a_new[i] = std::max(m[i] / rho[i] * sum / volume, a_min);
+          e_new[i] = e[i] - p * (a_new[i] - a[i]) / m[i];
+        }
+      // Taken only where it is one: every material that stays present
+      // admissible, and at one pressure (within 1e-6 of the pressures'
+      // initial spread) where two or more stay. A gas trace that came in
+      // with a negative energy may leave, squeezed below the presence
+      // fraction by a compressed solid. A pressure floor or a flat EOS can
+      // leave the bracket without a root; the point then stays as it is.
+      const double tolerance = 1e-6 * spread + 1e-12 * std::abs(p);
+      unsigned int staying   = 0;
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          if (!std::isfinite(a_new[i]) || !std::isfinite(e_new[i]))
+            return false;
+          // Only a gas that came in inadmissible leaves so (a condensed
+          // one squeezed to a_min would be a spray at 10^8 times its
+          // density; an admissible gas keeps its volume).
+          if (a_new[i] < materials.present_fraction() &&
+              (materials.eos[index[i]]->is_condensed() ||
+               e[i] > materials.minimum_internal_energy(index[i],
+                                                        rho0[i],
+                                                        alpha[i])))
+            return false;
+          staying += a_new[i] >= materials.present_fraction() ? 1 : 0;
+        }
+      for (unsigned int i = 0; i < n; ++i)
+        if (a_new[i] >= materials.present_fraction())
+          {
+            const double r = m[i] / a_new[i];
+            if (!(e_new[i] >
+                  materials.minimum_internal_energy(index[i], r, alpha[i])))
+              return false;
+            if (staying > 1 &&
+                !(std::abs(materials.pressure(index[i], r, e_new[i], alpha[i]) -
+                           p) <= tolerance))
+              return false;
+          }
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          a[i] = a_new[i];
+          e[i] = e_new[i];
         }
       return true;
     }
@@ -627,27 +688,61 @@ namespace regolith::physics
 
     // Energy ceilings (MaterialList::energy_ceiling()): what a present
     // material holds above its ceiling leaves the mixture (the operator
-    // adds it up). Not given to the other materials: for the background
-    // gas it is the work the relaxation made a solid do on the stand-in for
-    // vacuum, and the steel vapour of a gas cell would take it.
+    // adds it up), or, with ceiling_energy_kept, goes back to the point's
+    // resolved materials: for the background gas it is the work the
+    // relaxation made a solid do on the stand-in for vacuum (removed, the
+    // standoff burst lost 58 % of its 190 kt in 0.85 ms). Traces take none
+    // (a trace of steel vapour would take it all).
     if (materials.has_energy_ceilings())
       {
         material_states(n, states, t);
         for (unsigned int q = 0; q < n; ++q)
           for (unsigned int v = 0; v < n_simd_lanes; ++v)
-            for (unsigned int m = 0; m < n_materials; ++m)
-              {
-                const double ceiling = materials.energy_ceiling(m);
-                const double mass    = w[q][first_partial_density + m][v];
-                // e_k as the solver sees it: from the partial energy, or
-                // from the mixture's where the material is alone.
-                if (w[q][first_volume_fraction + m][v] >= present_fraction() &&
-                    mass > 0. && t.e_k[m][q][v] > ceiling)
-                  {
-                    w[q][State::energy][v] -= mass * (t.e_k[m][q][v] - ceiling);
-                    w[q][first_partial_energy + m][v] = mass * ceiling;
-                  }
-              }
+            {
+              double excess = 0., receiving = 0.;
+              bool   over[n_materials];
+              for (unsigned int m = 0; m < n_materials; ++m)
+                {
+                  const double ceiling = materials.energy_ceiling(m);
+                  const double mass    = w[q][first_partial_density + m][v];
+                  // e_k as the solver sees it: from the partial energy, or
+                  // from the mixture's where the material is alone.
+                  over[m] =
+                    w[q][first_volume_fraction + m][v] >= present_fraction() &&
+                    mass > 0. && t.e_k[m][q][v] > ceiling;
+                  if (over[m])
+                    {
+                      excess += mass * (t.e_k[m][q][v] - ceiling);
+                      w[q][first_partial_energy + m][v] = mass * ceiling;
+                    }
+                }
+              if (!(excess > 0.))
+                continue;
+              // Given to the resolved materials below their ceilings, by
+              // mass, each up to its ceiling.
+              if (materials.ceiling_energy_kept)
+                for (unsigned int m = 0; m < n_materials; ++m)
+                  if (!over[m] && w[q][first_partial_density + m][v] > 0. &&
+                      w[q][first_volume_fraction + m][v] >=
+                        resolved_fraction_of(materials, m))
+                    receiving += w[q][first_partial_density + m][v];
+              double given = 0.;
+              if (receiving > 0.)
+                for (unsigned int m = 0; m < n_materials; ++m)
+                  if (!over[m] && w[q][first_partial_density + m][v] > 0. &&
+                      w[q][first_volume_fraction + m][v] >=
+                        resolved_fraction_of(materials, m))
+                    {
+                      const double mass = w[q][first_partial_density + m][v];
+                      const double room =
+                        mass * (materials.energy_ceiling(m) - t.e_k[m][q][v]);
+                      const double share =
+                        std::min(excess * mass / receiving, std::max(room, 0.));
+                      w[q][first_partial_energy + m][v] += share;
+                      given += share;
+                    }
+              w[q][State::energy][v] -= excess - given;
+            }
       }
 
     if constexpr (strength_)

@@ -91,6 +91,18 @@ namespace regolith::problem
       "kinetic energy a dense material loses in a mixed cell would "
       "otherwise heat the gas).");
     prm.declare_entry(
+      "Energy above ceiling",
+      "removed",
+      Patterns::Selection("removed|kept"),
+      "What a material's 'Maximum specific internal energy' cuts off: "
+      "removed, it leaves the mixture (reported at the end of the run); "
+      "kept, it goes to the point's resolved materials below their "
+      "ceilings, by mass, and only what they cannot take leaves. kept "
+      "conserves the energy where the pressure relaxation squeezes a "
+      "background gas with a hot solid's pressure (a standoff burst: "
+      "removed there loses most of the deposit in the first ms, "
+      "doc/standoff.md).");
+    prm.declare_entry(
       "Relaxation",
       "linearized",
       Patterns::Selection("linearized|equilibrium"),
@@ -183,7 +195,8 @@ namespace regolith::problem
           "0: none. Otherwise (J/kg) the relaxation leaves this material's "
           "specific internal energy at most this; the excess leaves the "
           "mixture (the total is reported at the end of the run and in "
-          "summary.json). For a tenuous background gas standing in for "
+          "summary.json) or, with Multi-material/Energy above ceiling = "
+          "kept, goes to the other materials. For a tenuous background gas standing in for "
           "vacuum: pressed to a solid's pressure p by the relaxation (de = "
           "-p dv) it would be shock-heated to e ~ p / rho (1e12 J/kg at 1e9 "
           "Pa and 1e-3 kg/m^3), and its sound speed would set the time "
@@ -224,9 +237,10 @@ namespace regolith::problem
     materials.trace_density_ratio    = prm.get_double("Trace density ratio");
     materials.wave_speed_raise_limit = prm.get_double("Wave speed raise limit");
     materials.exact_relaxation       = prm.get("Relaxation") == "equilibrium";
-    materials.energy_reset           = prm.get("Energy reset") == "mass" ?
-                                         physics::MaterialList::EnergyReset::mass :
-                                         physics::MaterialList::EnergyReset::isobaric;
+    materials.ceiling_energy_kept = prm.get("Energy above ceiling") == "kept";
+    materials.energy_reset        = prm.get("Energy reset") == "mass" ?
+                                      physics::MaterialList::EnergyReset::mass :
+                                      physics::MaterialList::EnergyReset::isobaric;
     materials.interface_steepness = prm.get("Interface sharpening") == "THINC" ?
                                       prm.get_double("THINC steepness") :
                                       0.;

@@ -590,7 +590,8 @@ namespace regolith::sources
 
     // Pass 2: the cell's energy shaped by q at its Gauss points.
     const unsigned int  i_energy = dim + 1;
-    std::vector<double> q_values(n_q), weights(n_q), check(lobatto.size());
+    std::vector<double> q_values(n_q), weights(n_q), check(lobatto.size()),
+      absorber(n_q);
     std::vector<std::vector<double>> partial(n, std::vector<double>(n_q));
     double       deposited = 0., min_cell = std::numeric_limits<double>::max();
     double       densest = 0.;
@@ -604,7 +605,23 @@ namespace regolith::sources
           emitted * cell_share[cell->active_cell_index()];
         values.reinit(cell);
         cell->get_dof_indices(dofs);
-        double total = 0., volume = 0., cell_density = 0.;
+        // The absorbing materials' partial densities at the Gauss points:
+        // the energy goes to their mass, so that a point where an absorber
+        // is only a trace (a cell cut by the surface) takes no more than
+        // its share.
+        for (unsigned int m = 0; m < n; ++m)
+          {
+            const auto list = nodal(layout.partial_density(m));
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                double v = 0.;
+                for (unsigned int j = 0; j < n_q; ++j)
+                  v += shape(q, j) * solution(dofs[list[j]]);
+                partial[m][q] = absorbing[m] ? std::max(v, 0.) : 0.;
+              }
+          }
+        double total = 0., mass = 0., cell_density = 0.;
+        std::fill(absorber.begin(), absorber.end(), 0.);
         for (unsigned int q = 0; q < n_q; ++q)
           {
             const Point<dim> &x = values.quadrature_point(q);
@@ -613,22 +630,29 @@ namespace regolith::sources
             const double rho = absorbing_density(x);
             densest          = std::max(densest, rho);
             cell_density     = std::max(cell_density, rho);
-            q_values[q]      = rho > 0. ? rho * transmission(x) /
-                                       (x - burst_point).norm_square() :
-                                          0.;
+            for (unsigned int m = 0; m < n; ++m)
+              absorber[q] += partial[m][q];
+            q_values[q] =
+              absorber[q] * transmission(x) / (x - burst_point).norm_square();
             total += weights[q] * q_values[q];
-            volume += weights[q];
+            mass += weights[q] * absorber[q];
           }
+        if (!(mass > 0.))
+          continue; // (then report.deposited falls short and says so)
         // A layer thinner than the Gauss points' spacing is not resolved
-        // by the cell's polynomial: its energy is spread uniformly (a
-        // steep in-cell profile of an unresolved layer only makes the
-        // first steps fragile).
-        const double mean    = cell_energy / volume;
+        // by the cell's polynomial: its energy is spread uniformly over the
+        // absorbing mass (a steep in-cell profile of an unresolved layer
+        // only makes the first steps fragile).
         const double spacing = cell->minimum_vertex_distance() / n_1d;
         const bool   resolved =
           total > 0. && std::isfinite(total) && lambda / cell_density > spacing;
         for (unsigned int q = 0; q < n_q; ++q)
-          q_values[q] = resolved ? q_values[q] * cell_energy / total : mean;
+          q_values[q] = resolved ? q_values[q] * cell_energy / total :
+                                   absorber[q] * cell_energy / mass;
+        double volume = 0.;
+        for (unsigned int q = 0; q < n_q; ++q)
+          volume += weights[q];
+        const double mean = cell_energy / volume;
         // Non-negative at the Gauss-Lobatto points (Zhang & Shu 2010 form).
         double lowest = 0.;
         for (unsigned int p = 0; p < lobatto.size(); ++p)
@@ -643,18 +667,6 @@ namespace regolith::sources
             const double theta = mean / (mean - lowest);
             for (auto &v : q_values)
               v = mean + theta * (v - mean);
-          }
-        // Shares of the absorbing materials: their partial densities.
-        for (unsigned int m = 0; m < n; ++m)
-          {
-            const auto list = nodal(layout.partial_density(m));
-            for (unsigned int q = 0; q < n_q; ++q)
-              {
-                double v = 0.;
-                for (unsigned int j = 0; j < n_q; ++j)
-                  v += shape(q, j) * solution(dofs[list[j]]);
-                partial[m][q] = absorbing[m] ? std::max(v, 0.) : 0.;
-              }
           }
         const auto add = [&](const unsigned int         component,
                              const std::vector<double> &point_values) {

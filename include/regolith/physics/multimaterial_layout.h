@@ -63,6 +63,11 @@ namespace regolith::physics
     double wave_speed_raise_limit = 4.;
     /// See energy_ceiling().
     std::vector<double> energy_ceilings;
+    /// What a material holds above its energy_ceiling(): removed from the
+    /// mixture (false), or given to the point's resolved materials below
+    /// their ceilings, by mass (true; Multi-material/Energy above
+    /// ceiling).
+    bool ceiling_energy_kept = false;
     /// Per material: the constitutive model of a solid (Multi-material/
     /// Material N/Constitutive model), null for a fluid, and its shear
     /// modulus G (0 for a fluid).
@@ -296,8 +301,9 @@ namespace regolith::physics
 
     /// The highest specific internal energy relax() leaves material @p m
     /// (Multi-material/Material N/Maximum specific internal energy; the
-    /// excess leaves the mixture), for a background gas standing in for
-    /// vacuum; +infinity where none is set.
+    /// excess leaves the mixture or goes to the other materials,
+    /// ceiling_energy_kept), for a background gas standing in for vacuum;
+    /// +infinity where none is set.
     double
     energy_ceiling(const unsigned int m) const
     {
