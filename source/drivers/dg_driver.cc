@@ -622,11 +622,13 @@ namespace regolith::drivers
       }
 
     // Time loop.
-    double       time        = 0.;
-    unsigned int step        = 0;
-    double       next_output = run_settings.output_interval > 0. ?
-                                 run_settings.output_interval :
-                                 run_settings.end_time;
+    double       time = 0.;
+    unsigned int step = 0;
+    // (An interval beyond the end time still gives the final state.)
+    double next_output =
+      run_settings.output_interval > 0. ?
+        std::min(run_settings.output_interval, run_settings.end_time) :
+        run_settings.end_time;
     // What a checkpoint needs besides mesh and solution, and its inverse.
     auto run_state = [&]() {
       io::RunState<dim> s;
