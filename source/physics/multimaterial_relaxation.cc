@@ -720,27 +720,27 @@ namespace regolith::physics
                 continue;
               // Given to the resolved materials below their ceilings, by
               // mass, each up to its ceiling.
-              if (materials.ceiling_energy_kept)
-                for (unsigned int m = 0; m < n_materials; ++m)
-                  if (!over[m] && w[q][first_partial_density + m][v] > 0. &&
-                      w[q][first_volume_fraction + m][v] >=
-                        resolved_fraction_of(materials, m))
-                    receiving += w[q][first_partial_density + m][v];
+              const auto receives = [&](const unsigned int m) {
+                return materials.ceiling_energy_kept && !over[m] &&
+                       w[q][first_partial_density + m][v] > 0. &&
+                       w[q][first_volume_fraction + m][v] >=
+                         resolved_fraction_of(materials, m);
+              };
+              for (unsigned int m = 0; m < n_materials; ++m)
+                if (receives(m))
+                  receiving += w[q][first_partial_density + m][v];
               double given = 0.;
-              if (receiving > 0.)
-                for (unsigned int m = 0; m < n_materials; ++m)
-                  if (!over[m] && w[q][first_partial_density + m][v] > 0. &&
-                      w[q][first_volume_fraction + m][v] >=
-                        resolved_fraction_of(materials, m))
-                    {
-                      const double mass = w[q][first_partial_density + m][v];
-                      const double room =
-                        mass * (materials.energy_ceiling(m) - t.e_k[m][q][v]);
-                      const double share =
-                        std::min(excess * mass / receiving, std::max(room, 0.));
-                      w[q][first_partial_energy + m][v] += share;
-                      given += share;
-                    }
+              for (unsigned int m = 0; m < n_materials && receiving > 0.; ++m)
+                if (receives(m))
+                  {
+                    const double mass = w[q][first_partial_density + m][v];
+                    const double room =
+                      mass * (materials.energy_ceiling(m) - t.e_k[m][q][v]);
+                    const double share =
+                      std::min(excess * mass / receiving, std::max(room, 0.));
+                    w[q][first_partial_energy + m][v] += share;
+                    given += share;
+                  }
               w[q][State::energy][v] -= excess - given;
             }
       }
